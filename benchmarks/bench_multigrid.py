@@ -1,0 +1,129 @@
+"""Cost of the ``vof`` backend's exact projection solve (issue 16): prints figures, asserts nothing.
+
+The pressure systems are captured from a run of the benchmark case (box tank 4 x 2 x 1.76 m half full
+of water, 4 m/s^2 deceleration from rest, 10 ms vehicle steps): the density, right-hand side and
+initial guess of every projection of the first ``--capture`` seconds. Each is then solved by the
+multigrid PCG of :mod:`tanksim_vof.multigrid` in its fused form (``fused=True``, the default: three
+numba calls per solve) and in the reference form (``fused=False``: the V-cycle driven level by level
+from Python), alternately, ``--repeat`` times; the medians are printed with their ratio, per solve and
+per PCG iteration. ``--full`` also times whole runs (128x56 over 8 s, 64x24x28 over 2 s) with either
+form, alternately, and prints their wall times and ratio.
+
+    python benchmarks/bench_multigrid.py [--grids 128x56 64x24x28] [--capture 0.5] [--repeat 5] [--full]
+
+Times are wall seconds on a possibly shared machine: quote the load average (printed) beside them
+and compare only the ratios measured in one run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+import numpy as np
+
+from tanksim.fluid.contract import LIQUID_PRESETS, TankGeometry, TankMotion
+from tanksim_vof import VofBackend
+
+TANK = TankGeometry(4.0, 2.0, 1.76)
+
+
+def _backend(grid):
+    b = VofBackend(TANK, LIQUID_PRESETS["water"], 0.5, grid=grid)
+    b.initialize(TankMotion.at_rest())
+    return b
+
+
+def _motion(i, dt_s):
+    t = (i + 1) * dt_s
+    return TankMotion(time_s=t, acceleration_mps2=[-4.0 if t <= 3.0 else 0.0, 0.0, 0.0])
+
+
+def capture(grid: str, t_end_s: float, dt_s: float = 0.01) -> list:
+    """(rho, b, x0) of every projection solve of a run of ``t_end_s`` seconds."""
+    b = _backend(grid)
+    mg = b.proj.mg
+    systems = []
+    solve = mg.solve
+
+    def recording(rho, rhs, x):
+        systems.append((rho.copy(), rhs.copy(), x.copy()))
+        return solve(rho, rhs, x)
+
+    mg.solve = recording
+    for i in range(int(round(t_end_s / dt_s))):
+        b.advance(_motion(i, dt_s), dt_s)
+    return systems
+
+
+def time_solves(mg, systems) -> tuple[float, int]:
+    """Wall seconds and PCG iterations of solving every captured system once."""
+    its = 0
+    xs = [x.copy() for _, _, x in systems]
+    t0 = time.process_time()
+    for (rho, rhs, _), x in zip(systems, xs):
+        its += mg.solve(rho, rhs, x)
+    return time.process_time() - t0, its
+
+
+def full_run(grid: str, t_end_s: float, fused: bool, dt_s: float = 0.01) -> tuple[float, int, float]:
+    """Wall seconds, steps and PCG iterations per step of one whole run."""
+    b = _backend(grid)
+    b.proj.mg.fused = fused
+    t0 = time.process_time()
+    for i in range(int(round(t_end_s / dt_s))):
+        b.advance(_motion(i, dt_s), dt_s)
+    return time.process_time() - t0, b.steps, b.proj.iterations / b.steps
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--grids", nargs="+", default=["128x56", "64x24x28"])
+    ap.add_argument("--capture", type=float, default=0.5, help="simulated seconds whose solves are captured")
+    ap.add_argument("--repeat", type=int, default=5, help="alternating timings of each form; medians printed")
+    ap.add_argument("--full", action="store_true", help="also time whole runs (128x56 8 s, 64x24x28 2 s)")
+    args = ap.parse_args(argv)
+    from tanksim_vof.multigrid import MultigridPCG
+    capture("16x8", 0.05)  # warm-up (numba compile / cache load)
+    print(f"load average {os.getloadavg()[0]:.2f}")
+    print(f"{'grid':>10} {'solves':>6} {'it/solve':>8} {'ref ms':>8} {'fused ms':>8} {'ref us/it':>9} "
+          f"{'fused us/it':>11} {'ratio':>6} {'max |dx|/|x|':>12}")
+    for grid in args.grids:
+        systems = capture(grid, args.capture)
+        rho0 = systems[0][0]
+        b = _backend(grid)
+        forms = {f: MultigridPCG(rho0.shape, b.grid.spacing, fused=f) for f in (False, True)}
+        time_solves(forms[True], systems[:2])
+        times = {False: [], True: []}
+        its = {}
+        for _ in range(args.repeat):
+            for f in (False, True):
+                t, its[f] = time_solves(forms[f], systems)
+                times[f].append(t)
+        rho, rhs, x0 = systems[len(systems) // 2]
+        xr, xf = x0.copy(), x0.copy()
+        forms[False].solve(rho, rhs, xr)
+        forms[True].solve(rho, rhs, xf)
+        dx = float(np.abs((xr - xr.mean()) - (xf - xf.mean())).max() / np.abs(xr - xr.mean()).max())
+        n = len(systems)
+        tr, tf = statistics.median(times[False]), statistics.median(times[True])
+        print(f"{grid:>10} {n:6d} {its[True] / n:8.1f} {1e3 * tr / n:8.3f} {1e3 * tf / n:8.3f} "
+              f"{1e6 * tr / its[False]:9.1f} {1e6 * tf / its[True]:11.1f} {tr / tf:6.2f} {dx:12.1e}", flush=True)
+        if its[False] != its[True]:
+            print(f"{'':>10} iterations per solve: reference {its[False] / n:.2f}, fused {its[True] / n:.2f}")
+    if args.full:
+        print(f"load average {os.getloadavg()[0]:.2f}")
+        print(f"{'grid':>10} {'sim s':>6} {'steps':>6} {'it/step':>7} {'ref wall s':>10} {'fused wall s':>12} "
+              f"{'ratio':>6}")
+        for grid, t_end in (("128x56", 8.0), ("64x24x28", 2.0)):
+            ref = full_run(grid, t_end, False)
+            new = full_run(grid, t_end, True)
+            print(f"{grid:>10} {t_end:6.1f} {new[1]:6d} {new[2]:7.1f} {ref[0]:10.2f} {new[0]:12.2f} "
+                  f"{ref[0] / new[0]:6.2f}", flush=True)
+        print(f"load average {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()
