@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")  # rho > 0: no zero-division check, so the loops vectorise
 def fine_coefficients(rho, h, tx, ty, tz):
     """Face coefficients T = V / (h_ax^2 rho_f) of the finest level (walls: 0); rho_f arithmetic."""
     nx, ny, nz = rho.shape
@@ -96,7 +96,7 @@ def apply_operator(tx, ty, tz, x, out):
                 out[i, j, k] = _operator_cell(tx, ty, tz, x, i, j, k)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def inverse_diagonal(tx, ty, tz, dinv):
     """dinv = 1 / sum_f T_f per cell (every cell has at least one interior face)."""
     nx, ny, nz = dinv.shape
@@ -305,6 +305,41 @@ def operator_fast(tx, ty, tz, x, out):
                     s += tz[i, j, k] * (xc - x[i, j, k - 1])
                 out[i, j, k] = s
 
+@njit(cache=True)
+def gs_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc):
+    """One forward Gauss-Seidel sweep from x = 0 and rc = P^T (b - A x) in the same pass (r_ax in 1, 2).
+
+    After the sweep a cell's residual is sum_f T_f x_nb over its later neighbours only (the earlier ones
+    entered its update with their final values, the later ones were 0): each update adds T_f x_c to
+    the coarse residual of its three earlier neighbours, which saves the residual pass."""
+    nx, ny, nz = x.shape
+    s0, s1, s2 = r0 - 1, r1 - 1, r2 - 1
+    rc[:] = 0.0
+    for i in range(nx):
+        I = i >> s0
+        Iw = (i - 1) >> s0 if i > 0 else 0
+        for j in range(ny):
+            J = j >> s1
+            Js = (j - 1) >> s1 if j > 0 else 0
+            xprev = 0.0
+            for k in range(nz):
+                s = b[i, j, k]
+                if i > 0:
+                    s += tx[i, j, k] * x[i - 1, j, k]
+                if j > 0:
+                    s += ty[i, j, k] * x[i, j - 1, k]
+                s += tz[i, j, k] * xprev
+                xn = s * dinv[i, j, k]
+                x[i, j, k] = xn
+                xprev = xn
+                if i > 0:
+                    rc[Iw, J, k >> s2] += tx[i, j, k] * xn
+                if j > 0:
+                    rc[I, Js, k >> s2] += ty[i, j, k] * xn
+                if k > 0:
+                    rc[I, J, (k - 1) >> s2] += tz[i, j, k] * xn
+
+
 @njit(cache=True, inline="always")
 def _cells(buf, oc, shp, lv):
     """Level lv's cell array (a view into the flat buffer)."""
@@ -445,9 +480,12 @@ def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, r, z):
         tz = _faces(TZ, of, shp, lv, 2)
         x[:] = 0.0
         dinv = _cells(DINV, oc, shp, lv)
-        for _ in range(sweeps):
-            gs_sweep(tx, ty, tz, dinv, b, x, False)
-        restrict_fast(tx, ty, tz, b, x, rat[lv, 0], rat[lv, 1], rat[lv, 2], _cells(B, oc, shp, lv + 1))
+        if sweeps == 1:
+            gs_zero_restrict(tx, ty, tz, dinv, b, x, rat[lv, 0], rat[lv, 1], rat[lv, 2], _cells(B, oc, shp, lv + 1))
+        else:
+            for _ in range(sweeps):
+                gs_sweep(tx, ty, tz, dinv, b, x, False)
+            restrict_fast(tx, ty, tz, b, x, rat[lv, 0], rat[lv, 1], rat[lv, 2], _cells(B, oc, shp, lv + 1))
     cl = nlev - 1
     if cl == 0:
         band_solve(lb, r.ravel(), z.ravel())
