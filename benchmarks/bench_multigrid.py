@@ -7,12 +7,14 @@ multigrid PCG of :mod:`tanksim_vof.multigrid` in its fused form (``fused=True``,
 numba calls per solve) and in the reference form (``fused=False``: the V-cycle driven level by level
 from Python), alternately, ``--repeat`` times; the medians are printed with their ratio, per solve and
 per PCG iteration. ``--full`` also times whole runs (128x56 over 8 s, 64x24x28 over 2 s) with either
-form, alternately, and prints their wall times and ratio.
+form, one after the other, and prints their wall and CPU times, the CPU time spent in the projection
+per step, and the ratios.
 
     python benchmarks/bench_multigrid.py [--grids 128x56 64x24x28] [--capture 0.5] [--repeat 5] [--full]
 
-Times are wall seconds on a possibly shared machine: quote the load average (printed) beside them
-and compare only the ratios measured in one run.
+The solve times are CPU seconds of this process (less disturbed by other jobs than wall seconds on a
+shared machine), the whole runs print both; quote the load average (printed) beside them and compare
+only the ratios measured in one run.
 """
 
 from __future__ import annotations
@@ -68,14 +70,24 @@ def time_solves(mg, systems) -> tuple[float, int]:
     return time.process_time() - t0, its
 
 
-def full_run(grid: str, t_end_s: float, fused: bool, dt_s: float = 0.01) -> tuple[float, int, float]:
-    """Wall seconds, steps and PCG iterations per step of one whole run."""
+def full_run(grid: str, t_end_s: float, fused: bool, dt_s: float = 0.01) -> tuple[float, float, float, int, float]:
+    """Wall and CPU seconds, CPU seconds in the projection, steps and PCG iterations per step of one whole run."""
     b = _backend(grid)
     b.proj.mg.fused = fused
-    t0 = time.process_time()
+    project = b.proj.project
+    spent = [0.0]
+
+    def timed(*args):
+        c = time.process_time()
+        p = project(*args)
+        spent[0] += time.process_time() - c
+        return p
+
+    b.proj.project = timed
+    t0, c0 = time.perf_counter(), time.process_time()
     for i in range(int(round(t_end_s / dt_s))):
         b.advance(_motion(i, dt_s), dt_s)
-    return time.process_time() - t0, b.steps, b.proj.iterations / b.steps
+    return time.perf_counter() - t0, time.process_time() - c0, spent[0], b.steps, b.proj.iterations / b.steps
 
 
 def main(argv=None):
@@ -115,13 +127,15 @@ def main(argv=None):
             print(f"{'':>10} iterations per solve: reference {its[False] / n:.2f}, fused {its[True] / n:.2f}")
     if args.full:
         print(f"load average {os.getloadavg()[0]:.2f}")
-        print(f"{'grid':>10} {'sim s':>6} {'steps':>6} {'it/step':>7} {'ref wall s':>10} {'fused wall s':>12} "
-              f"{'ratio':>6}")
+        print(f"{'grid':>10} {'sim s':>6} {'steps':>6} {'it/step':>7} {'wall s ref':>10} {'fused':>6} {'ratio':>5} "
+              f"{'CPU s ref':>9} {'fused':>6} {'ratio':>5} {'proj ms/step ref':>16} {'fused':>6} {'ratio':>5}")
         for grid, t_end in (("128x56", 8.0), ("64x24x28", 2.0)):
             ref = full_run(grid, t_end, False)
             new = full_run(grid, t_end, True)
-            print(f"{grid:>10} {t_end:6.1f} {new[1]:6d} {new[2]:7.1f} {ref[0]:10.2f} {new[0]:12.2f} "
-                  f"{ref[0] / new[0]:6.2f}", flush=True)
+            n = new[3]
+            print(f"{grid:>10} {t_end:6.1f} {n:6d} {new[4]:7.1f} {ref[0]:10.2f} {new[0]:6.2f} {ref[0] / new[0]:5.2f} "
+                  f"{ref[1]:9.2f} {new[1]:6.2f} {ref[1] / new[1]:5.2f} {1e3 * ref[2] / ref[3]:16.3f} "
+                  f"{1e3 * new[2] / n:6.3f} {ref[2] / new[2]:5.2f}", flush=True)
         print(f"load average {os.getloadavg()[0]:.2f}")
 
 

@@ -306,6 +306,32 @@ def operator_fast(tx, ty, tz, x, out):
                 out[i, j, k] = s
 
 @njit(cache=True)
+def gs_backward(tx, ty, tz, dinv, b, x, tmp):
+    """The backward sweep of :func:`gs_sweep` (the same sums), each line in two passes: the terms of the
+    other lines and of x[k - 1] gathered in ascending k into tmp (nz), then the chain in descending k
+    (measured ~1.5-2x faster on 64x24x28 than one descending pass)."""
+    nx, ny, nz = x.shape
+    for i in range(nx - 1, -1, -1):
+        for j in range(ny - 1, -1, -1):
+            for k in range(nz):
+                s = b[i, j, k]
+                if i < nx - 1:
+                    s += tx[i + 1, j, k] * x[i + 1, j, k]
+                if i > 0:
+                    s += tx[i, j, k] * x[i - 1, j, k]
+                if j < ny - 1:
+                    s += ty[i, j + 1, k] * x[i, j + 1, k]
+                if j > 0:
+                    s += ty[i, j, k] * x[i, j - 1, k]
+                if k > 0:
+                    s += tz[i, j, k] * x[i, j, k - 1]
+                tmp[k] = s
+            xprev = 0.0
+            for k in range(nz - 1, -1, -1):
+                xprev = (tmp[k] + tz[i, j, k + 1] * xprev) * dinv[i, j, k]
+                x[i, j, k] = xprev
+
+@njit(cache=True)
 def gs_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc):
     """One forward Gauss-Seidel sweep from x = 0 and rc = P^T (b - A x) in the same pass (r_ax in 1, 2).
 
@@ -469,7 +495,28 @@ def deflate(rf, label, count, sums):
 
 
 @njit(cache=True)
-def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, r, z):
+def deflate_dot(zf, rf, label, count, sums):
+    """:func:`deflate` on zf, then returns rf . zf (flat; in index order), the dot fused into the
+    subtraction's pass when there are no cut cells."""
+    if label.shape[0] != 0:
+        deflate(zf, label, count, sums)
+        s = 0.0
+        for n in range(zf.shape[0]):
+            s += rf[n] * zf[n]
+        return s
+    m = 0.0
+    for n in range(zf.shape[0]):
+        m += zf[n]
+    m /= zf.shape[0]
+    s = 0.0
+    for n in range(zf.shape[0]):
+        zf[n] -= m
+        s += rf[n] * zf[n]
+    return s
+
+
+@njit(cache=True)
+def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z):
     """z = M^{-1} r: one symmetric V-cycle (level 0 works on r and z themselves)."""
     nlev = shp.shape[0]
     for lv in range(nlev - 1):
@@ -497,12 +544,12 @@ def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, r, z):
         prolong_fast(_cells(X, oc, shp, lv + 1), omega, rat[lv, 0], rat[lv, 1], rat[lv, 2], x)
         dinv = _cells(DINV, oc, shp, lv)
         for _ in range(sweeps):
-            gs_sweep(_faces(TX, of, shp, lv, 0), _faces(TY, of, shp, lv, 1), _faces(TZ, of, shp, lv, 2),
-                     dinv, b, x, True)
+            gs_backward(_faces(TX, of, shp, lv, 0), _faces(TY, of, shp, lv, 1), _faces(TZ, of, shp, lv, 2),
+                        dinv, b, x, tmp)
 
 
 @njit(cache=True)
-def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, omega, sweeps,
+def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, omega, sweeps, tmp,
               b, x, r, z, q, d, rtol, max_iter):
     """Solve A x = b in place on x (the initial guess) by V-cycle-preconditioned CG, stopping at
     |r| <= rtol |b|. Returns the iterations, or -1 without convergence after max_iter (r holds the
@@ -519,19 +566,17 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     tol = rtol * bnorm if bnorm > 0.0 else 1e-300
     if np.sqrt(dot(r, r)) <= tol:
         return 0
-    vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, r, z)
-    deflate(z.ravel(), label, count, sums)
+    vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z)
+    rz = deflate_dot(z.ravel(), r.ravel(), label, count, sums)
     d[:] = z
-    rz = dot(r, z)
     df, zf = d.ravel(), z.ravel()
     for it in range(1, max_iter + 1):
         operator_fast(tx, ty, tz, d, q)
         alpha = rz / dot(d, q)
         if cg_update(x, r, d, q, alpha) <= tol * tol:
             return it
-        vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, r, z)
-        deflate(z.ravel(), label, count, sums)
-        rz_new = dot(r, z)
+        vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z)
+        rz_new = deflate_dot(z.ravel(), r.ravel(), label, count, sums)
         beta = rz_new / rz
         for n in range(df.shape[0]):
             df[n] = df[n] * beta + zf[n]

@@ -22,7 +22,8 @@ V-cycle (Tatebe, "The multigrid preconditioned conjugate gradient method", 1993)
   requires), the coarse correction scaled by ``omega`` = 1.8 (over-correction, which
   piecewise-constant aggregation needs: Braess, 1995; 14 instead of 34 iterations on
   128x56); the coarsest level (<= 128 cells, or where no axis can be halved) is
-  solved directly by a dense Cholesky factorisation with one cell pinned;
+  solved directly by a Cholesky factorisation with one cell pinned (band Cholesky in
+  lexicographic order, half-bandwidth ny nz);
 - the null space is handled by keeping the right-hand side and the preconditioned
   residuals at zero mean.
 
@@ -35,6 +36,14 @@ unit diagonal on every empty row.
 The solve starts from the previous pressure and stops at a relative residual
 ``rtol`` (default 1e-11 of |b|), so the projected velocity is divergence-free to
 about the same relative level as with the direct solve.
+
+Implementation: the level hierarchy lives in flat buffers and each solve is three numba
+calls (:mod:`tanksim_vof.mgkernels`: the coefficients of every level, the coarsest
+factorisation, every PCG iteration with its V-cycles and deflations), with no Python
+per iteration and no allocation per step; the pre-smoothing sweep (from zero) restricts
+its residual in the same pass. ``fused=False`` keeps the earlier level-by-level Python
+driver with a dense LAPACK Cholesky as a reference: the same iterations and the same
+solution to round-off, ~3.5x slower per iteration on 128x56 (benchmarks/bench_multigrid.py).
 """
 
 from __future__ import annotations
@@ -128,6 +137,7 @@ class MultigridPCG:
         self._z = np.zeros(shape)
         self._q = np.zeros(shape)
         self._d = np.zeros(shape)
+        self._tmp = np.zeros(shape[2])  # one line of the backward sweep
         cs = self.levels[-1].shape
         self._coarse_n = int(np.prod(cs))
         self._lb = np.zeros((self._coarse_n, cs[1] * cs[2] + 1))
@@ -224,8 +234,8 @@ class MultigridPCG:
             self._coarse_matrix()
         K.factor_coarse(self._shp, self._of, T[0], T[1], T[2], self._pins, self._empty, self._lb)
         it = K.pcg_solve(self._shp, self._rat, self._of, self._oc, T[0], T[1], T[2], self._DINV, self._B, self._X,
-                         self._lb, self._label, self._count, self._sums, self.omega, self.sweeps, b, x, self._r,
-                         self._z, self._q, self._d, self.rtol, self.max_iter)
+                         self._lb, self._label, self._count, self._sums, self.omega, self.sweeps, self._tmp, b, x,
+                         self._r, self._z, self._q, self._d, self.rtol, self.max_iter)
         if it < 0:
             self._fail(b)
         self.iterations = it
