@@ -53,11 +53,12 @@ def _layered_rho(g):
     return np.where(zc[None, None, :] < surf, 998.0, 1.2) * np.ones(g.shape)
 
 
-@pytest.mark.parametrize("cells", [(128, 56), (12, 5, 9), (16, 8, 12)])
-def test_fused_solver_equals_the_level_by_level_reference(cells):
+@pytest.mark.parametrize("cells, sweeps", [((128, 56), 1), ((12, 5, 9), 1), ((16, 8, 12), 1), ((40, 17), 2)])
+def test_fused_solver_equals_the_level_by_level_reference(cells, sweeps):
     """The fused numba solve (band Cholesky on the coarsest level, one call for every iteration) and the
     Python-driven reference (dense LAPACK Cholesky) are the same preconditioned CG: the same iteration
-    count and the same solution to round-off (1e-13 of its largest value; measured ~2e-15)."""
+    count and the same solution to round-off in the preconditioner (which CG stopped at 1e-11 of |b| may
+    amplify): 1e-10 of its largest value, measured 2e-15 with one sweep, 2e-13 with two."""
     g = Grid.for_tank(cells, TANK.length_m, TANK.width_m, TANK.height_m)
     rho = _layered_rho(g)
     b = np.random.default_rng(2).standard_normal(g.shape)
@@ -65,10 +66,10 @@ def test_fused_solver_equals_the_level_by_level_reference(cells):
     out = []
     for fused in (False, True):
         x = np.zeros(g.shape)
-        its = MultigridPCG(g.shape, g.spacing, fused=fused).solve(rho, b, x)
+        its = MultigridPCG(g.shape, g.spacing, sweeps=sweeps, fused=fused).solve(rho, b, x)
         out.append((its, x - x.mean()))
     assert out[0][0] == out[1][0]
-    assert np.abs(out[0][1] - out[1][1]).max() < 1e-13 * np.abs(out[0][1]).max()
+    assert np.abs(out[0][1] - out[1][1]).max() < 1e-10 * np.abs(out[0][1]).max()
 
 
 def test_fused_solver_is_bit_identical_run_to_run():
