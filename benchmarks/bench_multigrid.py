@@ -15,6 +15,18 @@ per step, and the ratios.
 The solve times are CPU seconds of this process (less disturbed by other jobs than wall seconds on a
 shared machine), the whole runs print both; quote the load average (printed) beside them and compare
 only the ratios measured in one run.
+
+Measured on the shared 2-core machine (load average 4-5, other benchmarks running; ``--repeat 3 --full``):
+
+      grid solves it/solve   ref ms fused ms ref us/it fused us/it  ratio
+    128x56    111     14.7    5.955    2.011     404.6       136.6   2.96
+  64x24x28     71     21.1   31.083   19.667    1470.3       930.3   1.58
+
+      grid  sim s  steps it/step CPU s ref  fused ratio proj ms/step ref  fused ratio
+    128x56    8.0   4080    16.6     31.05  19.65  1.58            5.308  2.375  2.23
+  64x24x28    2.0    517    21.5     29.26  23.39  1.25           34.533 20.025  1.72
+
+Under that load the per-iteration ratio varied between runs (128x56: 2.2-3.6, 64x24x28: 1.6-2.3).
 """
 
 from __future__ import annotations

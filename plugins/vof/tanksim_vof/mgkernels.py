@@ -1,14 +1,15 @@
 """Numba kernels of the multigrid-preconditioned CG (:mod:`tanksim_vof.multigrid`).
 
-Per-level kernels (face coefficients, Gauss-Seidel, restriction, prolongation, operator) and the
-fused solver built from them: the whole hierarchy lives in flat buffers (``TX``, ``TY``, ``TZ``
-face coefficients, ``B``, ``X``, ``DINV`` cell values), level ``l`` at offsets ``oc[l]`` (cells)
-and ``of[ax, l]`` (faces of axis ax) with shape ``shp[l]`` and coarsening ratio ``rat[l]`` to
-level l + 1, so that one call sets up the coefficients (:func:`setup_coefficients`), one
-factorises the coarsest level (:func:`factor_coarse`, a band Cholesky in lexicographic order,
-half-bandwidth ny nz) and one runs every PCG iteration (:func:`pcg_solve`) with no Python in
-between and no allocation. Every sum runs in one thread in index order: the results do not
-depend on the thread count and are bit-identical run to run.
+Per-level kernels (face coefficients, Gauss-Seidel, restriction, prolongation, operator; the
+reference path uses the plain ones, the fused path the ``*_fast`` ones, :func:`gs_zero_restrict`
+and :func:`gs_backward`, which give the same sums or differ at round-off) and the fused solver:
+the whole hierarchy lives in flat buffers (``TX``, ``TY``, ``TZ`` face coefficients, ``B``, ``X``,
+``DINV`` cell values), level ``l`` at offsets ``oc[l]`` (cells) and ``of[ax, l]`` (faces of axis ax)
+with shape ``shp[l]`` and coarsening ratio ``rat[l]`` to level l + 1, so that one call sets up the
+coefficients (:func:`setup_coefficients`), one factorises the coarsest level (:func:`factor_coarse`,
+a band Cholesky in lexicographic order, half-bandwidth ny nz) and one runs every PCG iteration
+(:func:`pcg_solve`) with no Python in between and no allocation. Every sum runs in one thread in
+index order: the results do not depend on the thread count and are bit-identical run to run.
 """
 
 from __future__ import annotations
