@@ -16,17 +16,18 @@ The solve times are CPU seconds of this process (less disturbed by other jobs th
 shared machine), the whole runs print both; quote the load average (printed) beside them and compare
 only the ratios measured in one run.
 
-Measured on the shared 2-core machine (load average 4-5, other benchmarks running; ``--repeat 3 --full``):
+Measured on the shared 2-core machine (load average ~6, other benchmarks running; ``--repeat 3 --full``):
 
       grid solves it/solve   ref ms fused ms ref us/it fused us/it  ratio
-    128x56    111     14.7    5.955    2.011     404.6       136.6   2.96
-  64x24x28     71     21.1   31.083   19.667    1470.3       930.3   1.58
+    128x56    111     14.7    4.401    1.467     299.0        99.6   3.00
+  64x24x28     71     21.1   30.617   12.865    1448.2       608.5   2.38
 
       grid  sim s  steps it/step CPU s ref  fused ratio proj ms/step ref  fused ratio
-    128x56    8.0   4080    16.6     31.05  19.65  1.58            5.308  2.375  2.23
-  64x24x28    2.0    517    21.5     29.26  23.39  1.25           34.533 20.025  1.72
+    128x56    8.0   4080    16.6     32.32  19.51  1.66            5.525  2.210  2.50
+  64x24x28    2.0    517    21.5     29.58  18.93  1.56           35.180 15.497  2.27
 
-Under that load the per-iteration ratio varied between runs (128x56: 2.2-3.6, 64x24x28: 1.6-2.3).
+(wall seconds 68.4 / 51.4 and 79.7 / 40.9: under that load about twice the CPU seconds). The
+per-iteration ratio varied between runs under load (128x56: 2.5-3.6, 64x24x28: 1.6-2.4).
 """
 
 from __future__ import annotations

@@ -43,8 +43,8 @@ factorisation, every PCG iteration with its V-cycles and deflations), with no Py
 per iteration and no allocation per step; the pre-smoothing sweep (from zero) restricts
 its residual in the same pass. ``fused=False`` keeps the earlier level-by-level Python
 driver with a dense LAPACK Cholesky as a reference: the same iterations and the same
-solution to round-off, 2-3.5x slower per iteration on 128x56 and 1.6-2.3x on 64x24x28 as
-measured on a loaded machine (benchmarks/bench_multigrid.py).
+solution to round-off, ~3x slower per iteration on 128x56 and ~2.4x on 64x24x28 as measured
+on a loaded machine (benchmarks/bench_multigrid.py).
 """
 
 from __future__ import annotations
