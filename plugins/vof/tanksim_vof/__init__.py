@@ -15,6 +15,7 @@ Modules, each with one job, depending on each other in one direction:
 ``advection``   Weymouth-Yue split geometric VOF advection (eq. 28)
 ``momentum``    momentum predictor: advection, viscosity, apparent body force (eq. 27)
 ``multigrid``   multigrid-preconditioned CG for the variable-density Poisson equation
+``mgkernels``   numba kernels of the multigrid PCG (per level, and the fused solve in one call)
 ``pressure``    the projection (eq. 26): variable-density (MG-CG or LU) or Dodd-Ferrante split + DCT
 ``loads``       wall-stress integration of F_L, M_L (eq. 29-31) and diagnostics sums
 ``surface``     the free surface as a triangle mesh (PLIC facets)
