@@ -39,6 +39,7 @@ carries its step-to-step noise (100 kN).
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 
@@ -53,28 +54,81 @@ TANK = TankGeometry(4.0, 2.0, 1.76)
 CIRCULAR = CircularShape(CircularSection(math.sqrt(4.0 * 2.0 * 1.76 / math.pi)), 4.0)
 
 
-def run(grid: str, t_end_s: float, solver: str, dt_s: float = 0.01, plane: str | None = None, tank=TANK) -> dict:
+def _backend(grid, solver, plane, tank):
     opts = {} if solver == "auto" else {"solver": solver}
     if plane is not None:
         opts["plane"] = plane
     b = VofBackend(tank, LIQUID_PRESETS["water"], 0.5, grid=grid, **opts)
     b.initialize(TankMotion.at_rest())
+    return b
+
+
+def _drive(b, t_end_s, dt_s, lateral):
+    """The case's motion in dt_s calls; returns (peak |F|, time-mean F) of the driven force component [N]."""
     n = int(round(t_end_s / dt_s))
-    lateral = plane == "yz"
     f_max = 0.0
-    t0 = time.perf_counter()
+    f_sum = 0.0
     for i in range(n):
         t = (i + 1) * dt_s
         acc = [0.0, 3.0 if t <= 2.0 else 0.0, 0.0] if lateral else [-4.0 if t <= 3.0 else 0.0, 0.0, 0.0]
         loads = b.advance(TankMotion(time_s=t, acceleration_mps2=acc), dt_s)
-        f_max = max(f_max, abs(float(loads.force_N[1 if lateral else 0])))
+        fc = float(loads.force_N[1 if lateral else 0])
+        f_max = max(f_max, abs(fc))
+        f_sum += fc
+    return f_max, f_sum / n
+
+
+def run(grid: str, t_end_s: float, solver: str, dt_s: float = 0.01, plane: str | None = None, tank=TANK) -> dict:
+    b = _backend(grid, solver, plane, tank)
+    t0 = time.perf_counter()
+    f_max, f_mean = _drive(b, t_end_s, dt_s, plane == "yz")
     wall = time.perf_counter() - t0
     d = b.diagnostics()
     its = getattr(b.proj, "iterations", 0)
     return {"grid": grid, "tank": tank.name, "iterations_per_step": its / b.steps if its else float("nan"),
             "plane": plane or ("3-D" if grid.count("x") == 2 else "xz"), "solver": b.solver,
-            "sim_s": t_end_s, "wall_s": wall, "steps": b.steps, "f_max_N": f_max,
+            "sim_s": t_end_s, "wall_s": wall, "steps": b.steps, "f_max_N": f_max, "f_mean_N": f_mean,
             "volume_error_rel": d["volume_error_rel"], "cells": b.grid.n_cells}
+
+
+# the backend's per-step methods timed by --profile, in the order of a step
+PHASES = (("_stable_dt", "step size (stable dt)"), ("_transport", "advection: vof + momentum transport + rho, mu"),
+          ("_predict", "momentum predictor"), ("_project", "projection (pressure solve)"),
+          ("_check", "checks (finite, bounds, volume)"), ("_step_loads", "loads (effective p + wall loads)"))
+
+
+def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None = None, tank=TANK) -> dict:
+    """Wall seconds per phase of one case, timed with perf_counter around the backend's phase methods
+    (wrapped on the instance); ``advance (rest)`` is advance's own Python (sub-stepping, history, snapshot)."""
+    b = _backend(grid, solver, plane, tank)
+    spent = {name: 0.0 for name, _ in PHASES}
+    for name, _ in PHASES:
+        def timed(*args, _f=getattr(b, name), _name=name):
+            t = time.perf_counter()
+            try:
+                return _f(*args)
+            finally:
+                spent[_name] += time.perf_counter() - t
+        setattr(b, name, timed)
+    t0 = time.perf_counter()
+    f_max, f_mean = _drive(b, t_end_s, 0.01, plane == "yz")
+    wall = time.perf_counter() - t0
+    its = getattr(b.proj, "iterations", 0)
+    return {"wall_s": wall, "steps": b.steps, "spent": spent, "iterations": its, "cells": b.grid.n_cells,
+            "f_max_N": f_max, "f_mean_N": f_mean}
+
+
+def print_profile(grid, t_end_s, solver, plane):
+    r = profile(grid, t_end_s, solver, plane)
+    n = r["steps"]
+    print(f"profile of {grid} {plane or ''} over {t_end_s} s: {n} steps, {r['cells']} cells, wall {r['wall_s']:.2f} s, "
+          f"{1e3 * r['wall_s'] / n:.3f} ms/step, PCG it/step {r['iterations'] / n:.1f}, "
+          f"F max {r['f_max_N']:.0f} N, F mean {r['f_mean_N']:.1f} N; load average {os.getloadavg()[0]:.1f}")
+    print(f"{'phase':<48} {'s':>7} {'ms/step':>8} {'%':>5}")
+    rest = r["wall_s"] - sum(r["spent"].values())
+    for name, label in PHASES + (("rest", "advance (rest): sub-stepping, history, snapshot"),):
+        t = rest if name == "rest" else r["spent"][name]
+        print(f"{label:<48} {t:7.3f} {1e3 * t / n:8.3f} {100 * t / r['wall_s']:5.1f}")
 
 
 def median_run(repeat: int, *args, **kw) -> dict:
@@ -94,10 +148,19 @@ def main(argv=None):
     ap.add_argument("--solver", default="auto", choices=("auto", "mgcg", "exact", "split"),
                     help="pressure solver for every case; auto = the backend default (mgcg), split beside it in 3-D")
     ap.add_argument("--repeat", type=int, default=1, help="runs per case; the median wall time is printed")
+    ap.add_argument("--profile", nargs="?", const="128x56", metavar="GRID",
+                    help="only the per-phase breakdown of one case (default 128x56 x-z; a 'NYxNZ' grid with "
+                         "--plane yz, or a 3-D grid)")
+    ap.add_argument("--plane", choices=("xz", "yz"), default=None, help="the plane of the --profile case")
+    ap.add_argument("--sim", type=float, default=None, help="simulated seconds of the --profile case (default 2)")
     args = ap.parse_args(argv)
     run("16x8", 0.05, args.solver)  # warm-up (numba compile / cache load)
     run("16x8", 0.05, args.solver, plane="yz")
     run("8x6x6", 0.05, "split")
+    if args.profile:
+        plane = "yz" if args.plane == "yz" else None
+        print_profile(args.profile, args.sim or 2.0, args.solver, plane)
+        return
     cases = [("128x56", 8.0, args.solver, None, TANK), ("64x64", 4.0, args.solver, "yz", TANK),
              ("64x64", 4.0, args.solver, "yz", CIRCULAR)]
     if not args.skip_3d:
@@ -105,7 +168,7 @@ def main(argv=None):
         if args.solver == "auto":
             cases.append(("64x24x28", 2.0, "split", None, TANK))
     print(f"{'tank':>8} {'grid':>10} {'plane':>5} {'solver':>6} {'sim s':>6} {'wall s':>8} {'steps':>6} {'ms/step':>8} "
-          f"{'cell-upd/s':>11} {'wall/sim':>8} {'PCG it':>6} {'F max N':>9} {'vol err':>9}")
+          f"{'cell-upd/s':>11} {'wall/sim':>8} {'PCG it':>6} {'F max N':>9} {'F mean N':>9} {'vol err':>9}")
     walls = {}
     for grid, t_end, solver, plane, tank in cases:
         r = median_run(args.repeat, grid, t_end, solver, plane=plane, tank=tank)
@@ -114,7 +177,7 @@ def main(argv=None):
               f"{r['steps']:6d} "
               f"{r['ms_per_step']:8.2f} {r['cell_updates_per_s']:11.3e} {r['wall_per_sim_s']:8.2f} "
               f"{r['iterations_per_step']:6.1f} "
-              f"{r['f_max_N']:9.0f} {r['volume_error_rel']:9.1e}", flush=True)
+              f"{r['f_max_N']:9.0f} {r['f_mean_N']:9.1f} {r['volume_error_rel']:9.1e}", flush=True)
     if ("64x24x28", "mgcg") in walls and ("64x24x28", "split") in walls:
         print(f"3-D 64x24x28: exact projection (mgcg) / split wall time = "
               f"{walls[('64x24x28', 'mgcg')] / walls[('64x24x28', 'split')]:.2f}")

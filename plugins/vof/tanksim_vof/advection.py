@@ -39,7 +39,7 @@ from .plic import VOF_EPS, plane_alphas, plane_volume, youngs_normals
 
 
 @njit(cache=True)
-def _sweep(f, cc, cour, axis, m, alpha, flux):
+def sweep(f, cc, cour, axis, m, alpha, flux):
     """One Weymouth-Yue sweep along ``axis`` in place on f; cour has f.shape + 1 along axis."""
     youngs_normals(f, m)
     plane_alphas(f, m, alpha)
@@ -98,7 +98,7 @@ def _sweep(f, cc, cour, axis, m, alpha, flux):
 
 
 @njit(cache=True)
-def _sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
+def sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
     """One Weymouth-Yue sweep along ``axis`` on cut cells: face apertures ``ap`` (shape of cour), open
     volume fractions ``theta``; flux receives the liquid volumes a c phi (cell volumes)."""
     youngs_normals(f, m)
@@ -162,7 +162,7 @@ def _sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
 
 
 @njit(cache=True)
-def _indicator(f, cc):
+def indicator(f, cc):
     nx, ny, nz = f.shape
     for i in range(nx):
         for j in range(ny):
@@ -195,7 +195,7 @@ class VofAdvection:
         (:func:`tanksim_vof.momentum.transport_sweep`). ``self.cc`` holds the cell-centred
         indicator of the step.
         """
-        _indicator(f, self.cc)
+        indicator(f, self.cc)
         vel = (u, v, w)
         axes = (0, 1, 2) if self.parity == 0 else (2, 1, 0)
         self.parity ^= 1
@@ -205,9 +205,9 @@ class VofAdvection:
             cour = self.cour[ax]
             np.multiply(vel[ax], dt_s / spacing[ax], out=cour)
             if self.geometry is None:
-                _sweep(f, self.cc, cour, ax, self.m, self.alpha, self.flux[ax])
+                sweep(f, self.cc, cour, ax, self.m, self.alpha, self.flux[ax])
             else:
-                _sweep_cut(f, self.cc, cour, ax, self.m, self.alpha, self.flux[ax], self.geometry.apertures[ax],
+                sweep_cut(f, self.cc, cour, ax, self.m, self.alpha, self.flux[ax], self.geometry.apertures[ax],
                            self.geometry.theta)
             yield ax, cour, self.flux[ax]
 

@@ -52,12 +52,12 @@ from tanksim.fluid.contract import (FluidBackend, FluidBackendError, FluidLoads,
 from .advection import VofAdvection
 from .grid import DEFAULT_GRID_2D, DEFAULT_GRID_YZ, Grid
 from .loads import closed_face_loads, cut_wall_loads, liquid_integrals, wall_loads
-from .momentum import face_momentum, face_momentum_cut, face_velocity_cut, predict_component, transport_sweep
 from .planes import PLANE_MOTIONS, describe, options_for_motions, plane_of
 from .plic import level_fractions
 from .pressure import ExactProjection, SplitProjection, effective_pressure
 from .surface import surface_mesh
 from .cutcells import bulkhead_aligned_cells, cut_courant_factors, width_inertia_kgm2
+from .step_kernels import advect_transport, predict_all, properties, scan_fields
 from .walls import WALL_MODELS
 
 AIR_DENSITY_KGPM3 = 1.2
@@ -251,12 +251,14 @@ class VofBackend(FluidBackend):
             self._column_inertia_kgm2 = self.liquid_mass_kg * g.lx ** 2 / 12.0 if g.flat_axis == 0 else 0.0
         # snapshot buffers of the fields (f, u, v, w, p, p_old, phat, P) for the rollback
         self._snap_fields = tuple(np.zeros_like(a) for a in self._fields())
+        # the step kernels' flags and the cut-cell arrays they take (1-element stand-ins for the box)
+        self._solve = np.array([a in self.comps for a in range(3)])
+        self._sweep_axes = np.array([not flat for flat in self.vof.flat])
+        none = np.zeros((1, 1, 1))
+        self._cut_args = (self._theta,) + (self.geo.apertures + self._acour if self.geo is not None else (none,) * 6)
 
     def _properties(self):
-        np.multiply(self.f, self.rho_liq - self.rho_air, out=self.rho)
-        self.rho += self.rho_air
-        np.multiply(self.f, self.mu_liq - self.mu_air, out=self.mu)
-        self.mu += self.mu_air
+        properties(self.f, self.rho_liq, self.rho_air, self.mu_liq, self.mu_air, self.rho, self.mu)
 
     def initialize(self, motion: TankMotion) -> FluidLoads:
         """Level liquid perpendicular to the apparent gravity at the tank centre, at rest, hydrostatic."""
@@ -364,71 +366,75 @@ class VofBackend(FluidBackend):
         return min(dt, self.max_dt_s)
 
     def _step(self, G, al, om, dt):
-        vel = (self.u, self.v, self.w)
-        new = (self.us, self.vs, self.ws)
-        consistent = self.momentum_advection == "consistent"
-        cut = self.geo is not None
-        if consistent:
-            rl, ra = self.rho_liq, self.rho_air
-            for a in self.comps:
-                if cut:
-                    face_momentum_cut(a, vel[a], self.f, self._theta, rl, ra, self.mq[a])
-                else:
-                    face_momentum(a, vel[a], self.f, rl, ra, self.mq[a])
-                new[a][...] = vel[a]
-            for d, cour, flux in self.vof.sweeps(self.f, self.u, self.v, self.w, dt, self.h):
-                if cut:  # the momentum moves with the open part of each face's Courant number
-                    cour = np.multiply(cour, self.geo.apertures[d], out=self._acour[d])
-                for a in self.comps:
-                    transport_sweep(a, d, self.mq[a], new[a], vel[a], self.f, self.vof.cc, cour, flux,
-                                    rl, ra, self.h[d] / dt, self.bnd[a])
-                    if cut:
-                        face_velocity_cut(a, self.mq[a], new[a], self.f, self._theta, rl, ra)
-            if cut:  # what reached the closed faces: the walls' share of the momentum (loads)
+        """One step of length dt [s]: its phases (each one method, so that a benchmark can time them)."""
+        self._transport(dt)
+        self._predict(G, al, om, dt)
+        self._project(dt)
+        self.time_s += dt
+        self.steps += 1
+        self.last_dt_s = dt
+
+    def _transport(self, dt):
+        """``vof`` and ``properties``: f^{n+1}, and (consistent) the transported momentum in us, vs, ws."""
+        if self.momentum_advection == "consistent":
+            vof = self.vof
+            parity = vof.parity
+            vof.parity ^= 1
+            advect_transport(self.f, self.u, self.v, self.w, self.us, self.vs, self.ws, *self.mq, *self.bnd, vof.cc,
+                             vof.m, vof.alpha, *vof.cour, *vof.flux, self.h, dt, self.rho_liq, self.rho_air, parity,
+                             self._sweep_axes, self._solve, self.geo is not None, *self._cut_args)
+            if self.geo is not None:  # what reached the closed faces: the walls' share of the momentum (loads)
                 for a in self.comps:
                     np.copyto(self._closed_mq[a], self.mq[a])
         else:
             self.vof.advect(self.f, self.u, self.v, self.w, dt, self.h)
         self._properties()
-        sgn = self.walls.tangential_sign
-        for a in self.comps:
-            predict_component(a, self.u, self.v, self.w, new[a], self.rho, self.mu, self.h, self.ext,
-                              sgn, G, al, om, dt, new[a] if consistent else vel[a], not consistent)
+
+    def _predict(self, G, al, om, dt):
+        """``predictor``: u* into us, vs, ws, then swapped with u, v, w."""
+        predict_all(self.u, self.v, self.w, self.us, self.vs, self.ws, self.rho, self.mu, self.h, self.ext,
+                    self.walls.tangential_sign, G, al, om, dt, bool(self._solve[0]), bool(self._solve[1]),
+                    self.momentum_advection != "consistent")
         comps = self.comps
         if 0 in comps:
             self.u, self.us = self.us, self.u
         if 1 in comps:
             self.v, self.vs = self.vs, self.v
         self.w, self.ws = self.ws, self.w
+
+    def _project(self, dt):
+        """``projection``: u^{n+1} divergence-free, and the pressure."""
         try:
             self.proj.project(self.u, self.v, self.w, self.rho, dt)
         except FluidBackendError as exc:  # the solver does not know the time
             t = self.time_s + dt
             raise FluidBackendError(f"vof: pressure solve failed in the step to t = {t:.6f} s on grid "
                                     f"{self.grid.label()}: {exc}", time_s=t) from exc
-        self.time_s += dt
-        self.steps += 1
-        self.last_dt_s = dt
 
     def _check(self):
         t = self.time_s
-        for name, arr in (("pressure", self.proj.p), ("x-velocity", self.u), ("y-velocity", self.v),
-                          ("z-velocity", self.w), ("volume fraction", self.f)):
-            if not np.all(np.isfinite(arr)):
-                idx = np.unravel_index(np.argmin(np.isfinite(arr)), arr.shape)
-                raise FluidBackendError(f"vof: non-finite {name} at t = {t:.6f} s in cell {tuple(map(int, idx))} "
-                                        f"of grid {self.grid.label()}", time_s=t)
-        fmin, fmax = float(self.f.min()), float(self.f.max())
+        bad, fmin, fmax, vsum = scan_fields(self.proj.p, self.u, self.v, self.w, self.f, self._theta,
+                                            self.geo is not None)
+        if bad:
+            name, arr = (("pressure", self.proj.p), ("x-velocity", self.u), ("y-velocity", self.v),
+                         ("z-velocity", self.w), ("volume fraction", self.f))[bad - 1]
+            idx = np.unravel_index(np.argmin(np.isfinite(arr)), arr.shape)
+            raise FluidBackendError(f"vof: non-finite {name} at t = {t:.6f} s in cell {tuple(map(int, idx))} "
+                                    f"of grid {self.grid.label()}", time_s=t)
         if fmin < -1e-9 or fmax > 1.0 + 1e-9:
             idx = np.unravel_index(np.argmin(self.f) if fmin < -1e-9 else np.argmax(self.f), self.f.shape)
             raise FluidBackendError(f"vof: volume fraction {self.f[idx]:.3e} outside [0, 1] at t = {t:.6f} s "
                                     f"in cell {tuple(map(int, idx))}", time_s=t)
-        vol = (float(self.f.sum()) if self.geo is None else float(np.vdot(self.f, self._theta))) \
-            * self.grid.cell_volume_m3
+        vol = vsum * self.grid.cell_volume_m3
         err = abs(vol - self.volume0_m3) / self.volume0_m3
         if err > self.volume_tolerance:
             raise FluidBackendError(f"vof: liquid volume error {err:.3e} (tolerance {self.volume_tolerance:.1e}) "
                                     f"at t = {t:.6f} s", time_s=t)
+
+    def _step_loads(self, motion):
+        """The effective pressure and the wall loads at the end of a step (see :meth:`_loads_array`)."""
+        effective_pressure(self.proj.p, self.proj.phat, self.rho, self.f, self.proj.rho0, self.P)
+        return self._loads_array(motion)
 
     def _fail_dt(self, dt):
         umax_cells = [np.unravel_index(np.argmax(np.abs(a)), a.shape) for a in (self.u, self.v, self.w)]
@@ -488,8 +494,7 @@ class VofBackend(FluidBackend):
                 self._check()
                 if abs(self.time_s - t_end) <= tol:
                     self.time_s = t_end
-                effective_pressure(self.proj.p, self.proj.phat, self.rho, self.f, self.proj.rho0, self.P)
-                self._history.append((ts, self.time_s, self._loads_array(motion), frozen_now))
+                self._history.append((ts, self.time_s, self._step_loads(motion), frozen_now))
         except FluidBackendError:
             self._restore_state()
             raise
@@ -539,9 +544,9 @@ class VofBackend(FluidBackend):
             # M -= J alpha + omega x (J omega), J = J0 (I - e_c e_c^T), i.e.
             # M -= J0 (alpha - alpha_c e_c) - J0 omega_c (omega x e_c)
             J0 = self._column_inertia_kgm2
-            e = np.zeros(3)
-            e[c] = 1.0
-            wxe = np.cross(om, e)
+            e = tuple(1.0 if a == c else 0.0 for a in range(3))
+            w0, w1, w2 = (float(x) for x in om)
+            wxe = (w1 * e[2] - w2 * e[1], w2 * e[0] - w0 * e[2], w0 * e[1] - w1 * e[0])  # omega x e_c, as np.cross
             for a in range(3):
                 if a != c:
                     self._load_buf[3 + a] -= J0 * (al[a] - om[c] * wxe[a])

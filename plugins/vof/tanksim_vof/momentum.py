@@ -193,34 +193,9 @@ def face_momentum(a, q, f, rho_l, rho_a, mq):
                 mq[i, j, k] = _face_density(f, rho_a, rho_l - rho_a, i, j, k, e0, e1, e2) * q[i, j, k]
 
 
-@njit(cache=True)
-def transport_sweep(a, d, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd):
-    """Transport the momentum rho_f q of component ``a`` along axis ``d`` with the VOF sweep's mass fluxes.
-
-    Mass-momentum consistent transport on the staggered control volumes (Rudman,
-    Int. J. Numer. Meth. Fluids 24, 1997; Arrufat et al., J. Comput. Phys. 2021, "A
-    mass-momentum consistent, volume-of-fluid method for incompressible flow on
-    staggered grids"): the mass flux through a face of the control volume around
-    a q-face is the mean of the two cell mass fluxes it is made of,
-
-        M = rho_a C + (rho_l - rho_a) F        (cell faces, C Courant number, F PLIC flux),
-        (rho_f q)^* = rho_f q - (Ms_hi q_hi - Ms_lo q_lo) + D q^n,
-
-    q_hi, q_lo upwind by the sign of Ms, D the mean of the two half-cells'
-    Weymouth-Yue dilatation terms r_cc (C_hi - C_lo), r_cc = rho_a + (rho_l - rho_a) c_cc.
-    The same combination updates rho_f = (rho_L + rho_R)/2 exactly as the VOF
-    updates the cell densities, so a uniform velocity stays uniform across the
-    interface whatever the density ratio, and with div u^n = 0 the D terms sum to
-    zero over the sweeps: the momentum of the fluid is conserved by advection to
-    round-off, apart from the flux into the half cells next to the walls normal to a.
-
-    mq : rho_f q on the a-faces, updated in place; q : the current (partly transported)
-    velocity, set to mq / rho_f(f) on return; qn : the velocity at the start of the step;
-    f : fractions after this sweep; cc : cell-centred indicator; cour, flux : Courant
-    numbers and liquid volume fluxes on the d-faces (cell volumes);
-    hd_over_dt : h_d / dt [m/s]; bnd : (a == d only) the momentum flux into the wall
-    half cells as a pressure [Pa], at the wall faces of axis a (see :mod:`tanksim_vof.loads`).
-    """
+@njit(cache=True, inline="always")
+def _transport_body(a, d, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd):
+    """:func:`transport_sweep` for constant ``a`` and ``d`` (inlined: the axes fold into the indices)."""
     fs = q.shape
     n = f.shape
     ea0, ea1, ea2 = unit_offsets(a)
@@ -283,6 +258,57 @@ def transport_sweep(a, d, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt
         for j in range(ea1, fs[1] - ea1):
             for k in range(ea2, fs[2] - ea2):
                 q[i, j, k] = mq[i, j, k] / _face_density(f, rho_a, dr, i, j, k, ea0, ea1, ea2)
+
+
+@njit(cache=True)
+def transport_sweep(a, d, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd):
+    """Transport the momentum rho_f q of component ``a`` along axis ``d`` with the VOF sweep's mass fluxes.
+
+    Mass-momentum consistent transport on the staggered control volumes (Rudman,
+    Int. J. Numer. Meth. Fluids 24, 1997; Arrufat et al., J. Comput. Phys. 2021, "A
+    mass-momentum consistent, volume-of-fluid method for incompressible flow on
+    staggered grids"): the mass flux through a face of the control volume around
+    a q-face is the mean of the two cell mass fluxes it is made of,
+
+        M = rho_a C + (rho_l - rho_a) F        (cell faces, C Courant number, F PLIC flux),
+        (rho_f q)^* = rho_f q - (Ms_hi q_hi - Ms_lo q_lo) + D q^n,
+
+    q_hi, q_lo upwind by the sign of Ms, D the mean of the two half-cells'
+    Weymouth-Yue dilatation terms r_cc (C_hi - C_lo), r_cc = rho_a + (rho_l - rho_a) c_cc.
+    The same combination updates rho_f = (rho_L + rho_R)/2 exactly as the VOF
+    updates the cell densities, so a uniform velocity stays uniform across the
+    interface whatever the density ratio, and with div u^n = 0 the D terms sum to
+    zero over the sweeps: the momentum of the fluid is conserved by advection to
+    round-off, apart from the flux into the half cells next to the walls normal to a.
+
+    mq : rho_f q on the a-faces, updated in place; q : the current (partly transported)
+    velocity, set to mq / rho_f(f) on return; qn : the velocity at the start of the step;
+    f : fractions after this sweep; cc : cell-centred indicator; cour, flux : Courant
+    numbers and liquid volume fluxes on the d-faces (cell volumes);
+    hd_over_dt : h_d / dt [m/s]; bnd : (a == d only) the momentum flux into the wall
+    half cells as a pressure [Pa], at the wall faces of axis a (see :mod:`tanksim_vof.loads`).
+    """
+    if a == 0:
+        if d == 0:
+            _transport_body(0, 0, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+        elif d == 1:
+            _transport_body(0, 1, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+        else:
+            _transport_body(0, 2, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+    elif a == 1:
+        if d == 0:
+            _transport_body(1, 0, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+        elif d == 1:
+            _transport_body(1, 1, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+        else:
+            _transport_body(1, 2, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+    else:
+        if d == 0:
+            _transport_body(2, 0, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+        elif d == 1:
+            _transport_body(2, 1, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
+        else:
+            _transport_body(2, 2, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt, bnd)
 
 
 @njit(cache=True, inline="always")
