@@ -102,14 +102,18 @@ def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None =
     (wrapped on the instance); ``advance (rest)`` is advance's own Python (sub-stepping, history, snapshot)."""
     b = _backend(grid, solver, plane, tank)
     spent = {name: 0.0 for name, _ in PHASES}
-    for name, _ in PHASES:
-        def timed(*args, _f=getattr(b, name), _name=name):
+
+    def timer(name, method):
+        def timed(*args):
             t = time.perf_counter()
             try:
-                return _f(*args)
+                return method(*args)
             finally:
-                spent[_name] += time.perf_counter() - t
-        setattr(b, name, timed)
+                spent[name] += time.perf_counter() - t
+        return timed
+
+    for name, _ in PHASES:
+        setattr(b, name, timer(name, getattr(b, name)))
     t0 = time.perf_counter()
     f_max, f_mean = _drive(b, t_end_s, 0.01, plane == "yz")
     wall = time.perf_counter() - t0

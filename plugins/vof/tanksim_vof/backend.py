@@ -13,6 +13,10 @@ One time step of length dt (the phases, in order; see each module's docstring):
    default in 2-D and 3-D, or sparse LU) or the Dodd-Ferrante split with a DCT solve
    (option); u^{n+1} divergence-free (:mod:`tanksim_vof.pressure`).
 
+The phases are the methods ``_transport`` (1 and 2), ``_predict`` and ``_project``, then ``_check`` and
+``_step_loads`` (``benchmarks/bench_vof.py --profile`` times each); their kernels are fused into one call per
+phase (:mod:`tanksim_vof.step_kernels`), working in arrays allocated once in ``_alloc``.
+
 Planes: a 2-D grid is the x-z plane (braking: surge, heave, pitch resolved; the column
 rigid across the width) or, with ``plane="yz"``, the y-z plane (lateral slosh: sway,
 heave, roll resolved; the column rigid along the tank's length); a 3-D grid resolves all

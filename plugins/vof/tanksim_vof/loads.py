@@ -46,8 +46,10 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _gapp(G, al, om, r0, r1, r2):
+    """g_app = G - alpha x r - omega x (omega x r) at r [m/s^2]; G, al, om are 3-tuples (tuples, not arrays:
+    an array argument in the callers' loops would cost a reference count per cell)."""
     wr0 = om[1] * r2 - om[2] * r1
     wr1 = om[2] * r0 - om[0] * r2
     wr2 = om[0] * r1 - om[1] * r0
@@ -71,6 +73,14 @@ def _add_load(out, r0, r1, r2, F0, F1, F2):
     out[5] += r0 * F1 - r1 * F0
 
 
+@njit(cache=True, inline="always")
+def _plus_load(acc, r0, r1, r2, F0, F1, F2):
+    """The 6-tuple acc (F [N], M [N m]) plus the force F applied at r: :func:`_add_load` on scalars (the same
+    additions), for the loops over cells, where an array argument would cost a reference count per cell."""
+    return (acc[0] + F0, acc[1] + F1, acc[2] + F2, acc[3] + (r1 * F2 - r2 * F1), acc[4] + (r2 * F0 - r0 * F2),
+            acc[5] + (r0 * F1 - r1 * F0))
+
+
 @njit(cache=True)
 def wall_loads(cell, normal, area, centre, dist, noslip, P, rho, mu, f, u, v, w, bu, bv, bw,
                xc, yc, zc, vcell, rho_air, G, al, om, flat_axis, out):
@@ -80,6 +90,10 @@ def wall_loads(cell, normal, area, centre, dist, noslip, P, rho, mu, f, u, v, w,
     column's; -1 in 3-D."""
     for q in range(6):
         out[q] = 0.0
+    Gt = (G[0], G[1], G[2])
+    at = (al[0], al[1], al[2])
+    ot = (om[0], om[1], om[2])
+    acc = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for e in range(cell.shape[0]):
         i = cell[e, 0]
         j = cell[e, 1]
@@ -90,7 +104,7 @@ def wall_loads(cell, normal, area, centre, dist, noslip, P, rho, mu, f, u, v, w,
         rw0 = centre[e, 0]
         rw1 = centre[e, 1]
         rw2 = centre[e, 2]
-        g0, g1, g2 = _gapp(G, al, om, 0.5 * (rc0 + rw0), 0.5 * (rc1 + rw1), 0.5 * (rc2 + rw2))
+        g0, g1, g2 = _gapp(Gt, at, ot, 0.5 * (rc0 + rw0), 0.5 * (rc1 + rw1), 0.5 * (rc2 + rw2))
         pw = P[i, j, k] + rho[i, j, k] * (g0 * (rw0 - rc0) + g1 * (rw1 - rc1) + g2 * (rw2 - rc2))
         n0 = normal[e, 0]
         n1 = normal[e, 1]
@@ -115,7 +129,7 @@ def wall_loads(cell, normal, area, centre, dist, noslip, P, rho, mu, f, u, v, w,
             F0 += s * (uc0 - un * n0)
             F1 += s * (uc1 - un * n1)
             F2 += s * (uc2 - un * n2)
-        _add_load(out, rw0, rw1, rw2, F0, F1, F2)
+        acc = _plus_load(acc, rw0, rw1, rw2, F0, F1, F2)
     nx, ny, nz = f.shape
     for i in range(nx):
         for j in range(ny):
@@ -123,7 +137,7 @@ def wall_loads(cell, normal, area, centre, dist, noslip, P, rho, mu, f, u, v, w,
                 r0 = xc[i]
                 r1 = yc[j]
                 r2 = zc[k]
-                g0, g1, g2 = _gapp(G, al, om, r0, r1, r2)
+                g0, g1, g2 = _gapp(Gt, at, ot, r0, r1, r2)
                 ma = rho_air * (1.0 - f[i, j, k]) * vcell
                 F0 = -ma * g0
                 F1 = -ma * g1
@@ -132,7 +146,9 @@ def wall_loads(cell, normal, area, centre, dist, noslip, P, rho, mu, f, u, v, w,
                     F1 += rho[i, j, k] * vcell * g1
                 elif flat_axis == 0:
                     F0 += rho[i, j, k] * vcell * g0
-                _add_load(out, r0, r1, r2, F0, F1, F2)
+                acc = _plus_load(acc, r0, r1, r2, F0, F1, F2)
+    for q in range(6):
+        out[q] = acc[q]
 
 
 @njit(cache=True)
@@ -144,6 +160,10 @@ def cut_wall_loads(cell, area_vec, moment, sh_n, sh_a, sh_d, P, rho, mu, f, thet
     carry the column rigid along it (the 2-D lateral load of :func:`wall_loads`)."""
     for q in range(6):
         out[q] = 0.0
+    Gt = (G[0], G[1], G[2])
+    at = (al[0], al[1], al[2])
+    ot = (om[0], om[1], om[2])
+    acc = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for e in range(cell.shape[0]):
         i = cell[e, 0]
         j = cell[e, 1]
@@ -151,7 +171,7 @@ def cut_wall_loads(cell, area_vec, moment, sh_n, sh_a, sh_d, P, rho, mu, f, thet
         r0 = xc[i]
         r1 = yc[j]
         r2 = zc[k]
-        g0, g1, g2 = _gapp(G, al, om, r0, r1, r2)
+        g0, g1, g2 = _gapp(Gt, at, ot, r0, r1, r2)
         pc = P[i, j, k]
         rc = rho[i, j, k]
         F0 = pc * area_vec[e, 0] + rc * (g0 * moment[e, 0, 0] + g1 * moment[e, 1, 0] + g2 * moment[e, 2, 0])
@@ -171,11 +191,10 @@ def cut_wall_loads(cell, area_vec, moment, sh_n, sh_a, sh_d, P, rho, mu, f, thet
                 F0 += c * (uc0 - un * n0)
                 F1 += c * (uc1 - un * n1)
                 F2 += c * (uc2 - un * n2)
-        _add_load(out, r0, r1, r2, F0, F1, F2)
+        acc = _plus_load(acc, r0, r1, r2, F0, F1, F2)
         # the pressure's couple about the cell centre: P_c * (eps : M)
-        out[3] += pc * (moment[e, 1, 2] - moment[e, 2, 1])
-        out[4] += pc * (moment[e, 2, 0] - moment[e, 0, 2])
-        out[5] += pc * (moment[e, 0, 1] - moment[e, 1, 0])
+        acc = (acc[0], acc[1], acc[2], acc[3] + pc * (moment[e, 1, 2] - moment[e, 2, 1]),
+               acc[4] + pc * (moment[e, 2, 0] - moment[e, 0, 2]), acc[5] + pc * (moment[e, 0, 1] - moment[e, 1, 0]))
     nx, ny, nz = f.shape
     for i in range(nx):
         for j in range(ny):
@@ -186,12 +205,14 @@ def cut_wall_loads(cell, area_vec, moment, sh_n, sh_a, sh_d, P, rho, mu, f, thet
                 r0 = xc[i]
                 r1 = yc[j]
                 r2 = zc[k]
-                g0, g1, g2 = _gapp(G, al, om, r0, r1, r2)
+                g0, g1, g2 = _gapp(Gt, at, ot, r0, r1, r2)
                 ma = rho_air * (1.0 - f[i, j, k]) * th * vcell
                 F0 = -ma * g0
                 F1 = -ma * g1
                 F2 = -ma * g2
-                _add_load(out, r0, r1, r2, F0, F1, F2)
+                acc = _plus_load(acc, r0, r1, r2, F0, F1, F2)
+    for q in range(6):
+        out[q] = acc[q]
 
 
 @njit(cache=True)

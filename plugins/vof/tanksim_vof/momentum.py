@@ -62,6 +62,10 @@ def predict_component(ax, u, v, w, out, rho, mu, h, ext, sgn, G, alph, om, dt, b
     h, ext : cell size and domain extent per axis [m]; sgn : wall ghost sign per axis;
     G = g - a [m/s^2]; alph [rad/s^2]; om [rad/s] (tank frame); dt [s].
     Wall faces (first/last along ax) are left at zero.
+
+    The readable reference form: the backend runs :func:`tanksim_vof.step_kernels.predict_all`, the same
+    arithmetic ~10x faster (this loop binds an array per face and direction, ``_vel(b, ...)``, which numba
+    reference-counts atomically every time, and branches on ``ax`` and ``b`` at run time).
     """
     q = _vel(ax, u, v, w)
     nx, ny, nz = rho.shape

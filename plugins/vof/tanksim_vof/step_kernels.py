@@ -211,8 +211,9 @@ def predict_all(u, v, w, us, vs, ws, rho, mu, h, ext, sgn, G, alph, om, dt, solv
 
 @njit(cache=True, inline="always")
 def _all_finite(a):
-    for x in a.flat:
-        if not math.isfinite(x):
+    r = a.ravel()   # a view of a contiguous array (a.flat is an n-d iterator: several times slower)
+    for c in range(r.size):
+        if not math.isfinite(r[c]):
             return False
     return True
 
