@@ -11,6 +11,7 @@ Cases: box tank 4 m long, 2 m wide, 1.76 m high, half full of water, driven in 1
     python benchmarks/bench_vof.py [--repeat 3]    # all cases, median wall time of --repeat runs
     python benchmarks/bench_vof.py --skip-3d       # 2-D only
     python benchmarks/bench_vof.py --solver split  # force one solver for every case
+    python benchmarks/bench_vof.py --profile [GRID] [--plane yz] [--sim 2]   # per-phase breakdown of one case
 
 Prints wall seconds (median over --repeat), time steps taken (internal sub-steps), cell-updates
 per second (cells x steps / wall s), wall seconds per simulated second and milliseconds per
@@ -18,22 +19,59 @@ step. The first call compiles the numba kernels (cached on disk); a warm-up run 
 is done first so compile time is not counted.
 
 Measured on the shared 2-core machine under a load average of ~6 (other jobs: about 3x an idle
-machine's wall times; medians of 3, ``--repeat 3``):
+machine's wall times; one run each, after the fused step kernels):
 
-      grid plane solver  sim s  wall s  steps  ms/step  cell-upd/s  PCG it  F max N
-    128x56    xz   mgcg    8.0   51.56   4080    12.64   5.672e+05    16.6    44596
-     64x64    yz   mgcg    4.0    4.98    879     5.66   7.232e+05    14.6    29514
-  64x24x28   3-D   mgcg    2.0   56.79    517   109.85   3.915e+05    21.5    44428
-  64x24x28   3-D  split    2.0   48.32    890    54.30   7.921e+05       -   100121
+    tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N
+     box     128x56    xz   mgcg    8.0    26.37   4080     6.46   1.109e+06     3.30   16.6     44596   10008.8
+     box      64x64    yz   mgcg    4.0     6.84    879     7.78   5.263e+05     1.71   14.6     29514  -10543.6
+circular      64x64    yz   mgcg    4.0   200.84  24384     8.24   4.973e+05    50.21      -     30171  -10455.6
+     box   64x24x28   3-D   mgcg    2.0    52.44    517   101.43   4.240e+05    26.22   21.5     44428   29921.7
+     box   64x24x28   3-D  split    2.0    14.69    890    16.50   2.606e+06     7.34      -    100121   30951.6
 
-The circular tank in y-z 64x64 (cut cells, load ~3): 107.6 s wall, 24384 steps, 4.41 ms per step,
-9.3e5 cell-updates/s, peak F_y 30.2 kN, volume error 3e-14: per step as cheap as the box's (4.08 ms),
-but 28x as many steps, the smallest cut cells' Courant bound (a face's aperture over its cell's open
-fraction) setting the step; merging small cells would lift it (not done).
+(the load swung between ~3 and ~6 during that run: the 128x56 case ran in a quiet stretch, the circular
+one in a busy one). Before and after the fused step kernels, run alternately in one session (two rounds,
+wall s, load ~4 then ~6; same steps, PCG iterations and F max to the last digit):
 
-The 3-D exact projection costs 1.18x the split solver's wall time here (fewer, longer steps: 10 ms
-against 2.5 ms), and its peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split's
-carries its step-to-step noise (100 kN).
+    case                 old round 1  new round 1   old round 2  new round 2
+    128x56 x-z, 8 s           60.00        51.31         85.10        80.58
+    64x64 y-z box, 4 s         7.44         5.85         13.01         8.41
+    64x24x28 3-D, 2 s         36.11        25.66         73.73        57.11
+
+The projection is 85 % of a 128x56 step and more in 3-D, so the whole-run ratios (0.65-0.95) are set by
+it and by the load; the phases below show the rest.
+
+The circular tank in y-z 64x64 (cut cells): 28x as many steps as the box, the smallest cut cells' Courant
+bound (a face's aperture over its cell's open fraction) setting the step; merging small cells would lift it.
+
+Where the time goes (``--profile``: 128x56 x-z, the case's first 2 s, 1005 steps; perf_counter around the
+backend's phase methods, wrapped on the instance; ms per step, load average ~4.5 on the shared machine, so
+about 2-3x an idle machine's figures). Before: the same phases of commit f6a6d8a (its kernels wrapped in
+the backend's namespace: predictor = its two predict_component calls, advection = the sweeps, the momentum
+kernels and rho, mu, plus _step's Python between them):
+
+    phase                                        before   after
+    step size (_stable_dt)                         0.13    0.14
+    advection: vof + momentum transport + rho, mu  0.85    0.70   one call per step (was 2 + 4 + 2 + numpy)
+    momentum predictor                             3.06    0.42   one call (was 2); 10-13x per face
+    projection (pressure solve, PCG it 16.0)      14.64   10.03   (not changed here; load-dependent)
+    checks (finite, bounds, volume)                0.19    0.11   one pass, no temporaries
+    loads (effective p + wall loads)               0.39    0.23
+    advance (rest): sub-stepping, history          0.11    0.16
+    all but the projection                         4.73    1.74
+
+F max 44596 N and F mean 29966.4 N (x, over the 2 s) before and after: the fused kernels keep the
+arithmetic and its order, so every result is bit-identical (checked on x-z, y-z, 3-D, upwind and cut-cell
+runs against f6a6d8a). The predictor was slow because its inner loop picked one of u, v, w per face and
+direction (``_vel(b, ...)``): numba reference-counts every array so bound, an atomic increment and
+decrement per face; the fused kernel names the arrays and makes the axes compile-time constants. In the
+same process on a quiet stretch (best of 15 batches, load ~3): predictor 0.12 ms, advection 0.27 ms
+(two sweeps 0.09, four momentum transports 0.10), wall loads 0.05 ms, checks 0.03 ms per step: the
+non-projection part of a 128x56 step adds up to ~0.6 ms with _stable_dt (0.02 ms) and advance's rest
+(an estimate from these parts, not a whole run on an idle machine).
+
+The 3-D exact projection's peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split solver's
+carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load and 3.6x
+in the run above (loads swinging; the split's 2.5 ms steps have no pressure iterations).
 """
 
 from __future__ import annotations

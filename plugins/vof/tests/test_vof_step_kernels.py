@@ -152,8 +152,9 @@ def test_repeated_runs_are_bit_identical(grid, opts):
 
 
 # time-mean loads [F (N), M (N m)] of _run's cases computed by the per-component kernels these replaced
-# (f6a6d8a); the tolerance 1e-9 relative admits round-off of a changed pressure solver (its relative
-# residual is 1e-11), not a changed term: dropping the Coriolis term moves F_x by ~1e-3
+# (f6a6d8a), to the 11 digits printed (5e-11 relative); the tolerance 1e-9 of the largest component
+# admits round-off of a changed pressure solver (its relative residual is 1e-11), not a changed term:
+# dropping the Coriolis term moves the loads by 0.8e-3 (3-D) to 2e-3 (x-z) of the largest
 REFERENCE_MEAN_LOADS = {
     ("24x10", ()): [1.2706819310e+04, 6.0419291891e-01, -7.2051433819e+04, -1.0887165615e-01, 1.0191682576e+04,
                     -1.8231061814e-03],
