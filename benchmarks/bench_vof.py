@@ -11,6 +11,7 @@ Cases: box tank 4 m long, 2 m wide, 1.76 m high, half full of water, driven in 1
     python benchmarks/bench_vof.py [--repeat 3]    # all cases, median wall time of --repeat runs
     python benchmarks/bench_vof.py --skip-3d       # 2-D only
     python benchmarks/bench_vof.py --solver split  # force one solver for every case
+    python benchmarks/bench_vof.py --profile [GRID] [--plane yz] [--sim 2]   # per-phase breakdown of one case
 
 Prints wall seconds (median over --repeat), time steps taken (internal sub-steps), cell-updates
 per second (cells x steps / wall s), wall seconds per simulated second and milliseconds per
@@ -18,27 +19,65 @@ step. The first call compiles the numba kernels (cached on disk); a warm-up run 
 is done first so compile time is not counted.
 
 Measured on the shared 2-core machine under a load average of ~6 (other jobs: about 3x an idle
-machine's wall times; medians of 3, ``--repeat 3``):
+machine's wall times; one run each, after the fused step kernels):
 
-      grid plane solver  sim s  wall s  steps  ms/step  cell-upd/s  PCG it  F max N
-    128x56    xz   mgcg    8.0   51.56   4080    12.64   5.672e+05    16.6    44596
-     64x64    yz   mgcg    4.0    4.98    879     5.66   7.232e+05    14.6    29514
-  64x24x28   3-D   mgcg    2.0   56.79    517   109.85   3.915e+05    21.5    44428
-  64x24x28   3-D  split    2.0   48.32    890    54.30   7.921e+05       -   100121
+    tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N
+     box     128x56    xz   mgcg    8.0    26.37   4080     6.46   1.109e+06     3.30   16.6     44596   10008.8
+     box      64x64    yz   mgcg    4.0     6.84    879     7.78   5.263e+05     1.71   14.6     29514  -10543.6
+circular      64x64    yz   mgcg    4.0   200.84  24384     8.24   4.973e+05    50.21      -     30171  -10455.6
+     box   64x24x28   3-D   mgcg    2.0    52.44    517   101.43   4.240e+05    26.22   21.5     44428   29921.7
+     box   64x24x28   3-D  split    2.0    14.69    890    16.50   2.606e+06     7.34      -    100121   30951.6
 
-The circular tank in y-z 64x64 (cut cells, load ~3): 107.6 s wall, 24384 steps, 4.41 ms per step,
-9.3e5 cell-updates/s, peak F_y 30.2 kN, volume error 3e-14: per step as cheap as the box's (4.08 ms),
-but 28x as many steps, the smallest cut cells' Courant bound (a face's aperture over its cell's open
-fraction) setting the step; merging small cells would lift it (not done).
+(the load swung between ~3 and ~6 during that run: the 128x56 case ran in a quiet stretch, the circular
+one in a busy one). Before and after the fused step kernels, run alternately in one session (two rounds,
+wall s, load ~4 then ~6; same steps, PCG iterations and F max to the last digit):
 
-The 3-D exact projection costs 1.18x the split solver's wall time here (fewer, longer steps: 10 ms
-against 2.5 ms), and its peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split's
-carries its step-to-step noise (100 kN).
+    case                 old round 1  new round 1   old round 2  new round 2
+    128x56 x-z, 8 s           60.00        51.31         85.10        80.58
+    64x64 y-z box, 4 s         7.44         5.85         13.01         8.41
+    64x24x28 3-D, 2 s         36.11        25.66         73.73        57.11
+
+The projection is 85 % of a 128x56 step and more in 3-D, so the whole-run ratios (0.65-0.95) are set by
+it and by the load; the phases below show the rest.
+
+The circular tank in y-z 64x64 (cut cells): 28x as many steps as the box, the smallest cut cells' Courant
+bound (a face's aperture over its cell's open fraction) setting the step; merging small cells would lift it.
+
+Where the time goes (``--profile``: 128x56 x-z, the case's first 2 s, 1005 steps; perf_counter around the
+backend's phase methods, wrapped on the instance; ms per step, load average ~4.5 on the shared machine, so
+about 2-3x an idle machine's figures). Before: the same phases of commit f6a6d8a (its kernels wrapped in
+the backend's namespace: predictor = its two predict_component calls, advection = the sweeps, the momentum
+kernels and rho, mu, plus _step's Python between them):
+
+    phase                                        before   after
+    step size (_stable_dt)                         0.13    0.14
+    advection: vof + momentum transport + rho, mu  0.85    0.70   one call per step (was 2 + 4 + 2 + numpy)
+    momentum predictor                             3.06    0.42   one call (was 2); 10-13x per face
+    projection (pressure solve, PCG it 16.0)      14.64   10.03   (not changed here; load-dependent)
+    checks (finite, bounds, volume)                0.19    0.11   one pass, no temporaries
+    loads (effective p + wall loads)               0.39    0.23
+    advance (rest): sub-stepping, history          0.11    0.16
+    all but the projection                         4.73    1.74
+
+F max 44596 N and F mean 29966.4 N (x, over the 2 s) before and after: the fused kernels keep the
+arithmetic and its order, so every result is bit-identical (checked on x-z, y-z, 3-D, upwind and cut-cell
+runs against f6a6d8a). The predictor was slow because its inner loop picked one of u, v, w per face and
+direction (``_vel(b, ...)``): numba reference-counts every array so bound, an atomic increment and
+decrement per face; the fused kernel names the arrays and makes the axes compile-time constants. In the
+same process on a quiet stretch (best of 15 batches, load ~3): predictor 0.12 ms, advection 0.27 ms
+(two sweeps 0.09, four momentum transports 0.10), wall loads 0.05 ms, checks 0.03 ms per step: the
+non-projection part of a 128x56 step adds up to ~0.6 ms with _stable_dt (0.02 ms) and advance's rest
+(an estimate from these parts, not a whole run on an idle machine).
+
+The 3-D exact projection's peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split solver's
+carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load and 3.6x
+in the run above (loads swinging; the split's 2.5 ms steps have no pressure iterations).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 
@@ -53,28 +92,85 @@ TANK = TankGeometry(4.0, 2.0, 1.76)
 CIRCULAR = CircularShape(CircularSection(math.sqrt(4.0 * 2.0 * 1.76 / math.pi)), 4.0)
 
 
-def run(grid: str, t_end_s: float, solver: str, dt_s: float = 0.01, plane: str | None = None, tank=TANK) -> dict:
+def _backend(grid, solver, plane, tank):
     opts = {} if solver == "auto" else {"solver": solver}
     if plane is not None:
         opts["plane"] = plane
     b = VofBackend(tank, LIQUID_PRESETS["water"], 0.5, grid=grid, **opts)
     b.initialize(TankMotion.at_rest())
+    return b
+
+
+def _drive(b, t_end_s, dt_s, lateral):
+    """The case's motion in dt_s calls; returns (peak |F|, time-mean F) of the driven force component [N]."""
     n = int(round(t_end_s / dt_s))
-    lateral = plane == "yz"
     f_max = 0.0
-    t0 = time.perf_counter()
+    f_sum = 0.0
     for i in range(n):
         t = (i + 1) * dt_s
         acc = [0.0, 3.0 if t <= 2.0 else 0.0, 0.0] if lateral else [-4.0 if t <= 3.0 else 0.0, 0.0, 0.0]
         loads = b.advance(TankMotion(time_s=t, acceleration_mps2=acc), dt_s)
-        f_max = max(f_max, abs(float(loads.force_N[1 if lateral else 0])))
+        fc = float(loads.force_N[1 if lateral else 0])
+        f_max = max(f_max, abs(fc))
+        f_sum += fc
+    return f_max, f_sum / n
+
+
+def run(grid: str, t_end_s: float, solver: str, dt_s: float = 0.01, plane: str | None = None, tank=TANK) -> dict:
+    b = _backend(grid, solver, plane, tank)
+    t0 = time.perf_counter()
+    f_max, f_mean = _drive(b, t_end_s, dt_s, plane == "yz")
     wall = time.perf_counter() - t0
     d = b.diagnostics()
     its = getattr(b.proj, "iterations", 0)
     return {"grid": grid, "tank": tank.name, "iterations_per_step": its / b.steps if its else float("nan"),
             "plane": plane or ("3-D" if grid.count("x") == 2 else "xz"), "solver": b.solver,
-            "sim_s": t_end_s, "wall_s": wall, "steps": b.steps, "f_max_N": f_max,
+            "sim_s": t_end_s, "wall_s": wall, "steps": b.steps, "f_max_N": f_max, "f_mean_N": f_mean,
             "volume_error_rel": d["volume_error_rel"], "cells": b.grid.n_cells}
+
+
+# the backend's per-step methods timed by --profile, in the order of a step
+PHASES = (("_stable_dt", "step size (stable dt)"), ("_transport", "advection: vof + momentum transport + rho, mu"),
+          ("_predict", "momentum predictor"), ("_project", "projection (pressure solve)"),
+          ("_check", "checks (finite, bounds, volume)"), ("_step_loads", "loads (effective p + wall loads)"))
+
+
+def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None = None, tank=TANK) -> dict:
+    """Wall seconds per phase of one case, timed with perf_counter around the backend's phase methods
+    (wrapped on the instance); ``advance (rest)`` is advance's own Python (sub-stepping, history, snapshot)."""
+    b = _backend(grid, solver, plane, tank)
+    spent = {name: 0.0 for name, _ in PHASES}
+
+    def timer(name, method):
+        def timed(*args):
+            t = time.perf_counter()
+            try:
+                return method(*args)
+            finally:
+                spent[name] += time.perf_counter() - t
+        return timed
+
+    for name, _ in PHASES:
+        setattr(b, name, timer(name, getattr(b, name)))
+    t0 = time.perf_counter()
+    f_max, f_mean = _drive(b, t_end_s, 0.01, plane == "yz")
+    wall = time.perf_counter() - t0
+    its = getattr(b.proj, "iterations", 0)
+    return {"wall_s": wall, "steps": b.steps, "spent": spent, "iterations": its, "cells": b.grid.n_cells,
+            "f_max_N": f_max, "f_mean_N": f_mean}
+
+
+def print_profile(grid, t_end_s, solver, plane):
+    r = profile(grid, t_end_s, solver, plane)
+    n = r["steps"]
+    print(f"profile of {grid} {plane or ''} over {t_end_s} s: {n} steps, {r['cells']} cells, wall {r['wall_s']:.2f} s, "
+          f"{1e3 * r['wall_s'] / n:.3f} ms/step, PCG it/step {r['iterations'] / n:.1f}, "
+          f"F max {r['f_max_N']:.0f} N, F mean {r['f_mean_N']:.1f} N; load average {os.getloadavg()[0]:.1f}")
+    print(f"{'phase':<48} {'s':>7} {'ms/step':>8} {'%':>5}")
+    rest = r["wall_s"] - sum(r["spent"].values())
+    for name, label in PHASES + (("rest", "advance (rest): sub-stepping, history, snapshot"),):
+        t = rest if name == "rest" else r["spent"][name]
+        print(f"{label:<48} {t:7.3f} {1e3 * t / n:8.3f} {100 * t / r['wall_s']:5.1f}")
 
 
 def median_run(repeat: int, *args, **kw) -> dict:
@@ -94,10 +190,19 @@ def main(argv=None):
     ap.add_argument("--solver", default="auto", choices=("auto", "mgcg", "exact", "split"),
                     help="pressure solver for every case; auto = the backend default (mgcg), split beside it in 3-D")
     ap.add_argument("--repeat", type=int, default=1, help="runs per case; the median wall time is printed")
+    ap.add_argument("--profile", nargs="?", const="128x56", metavar="GRID",
+                    help="only the per-phase breakdown of one case (default 128x56 x-z; a 'NYxNZ' grid with "
+                         "--plane yz, or a 3-D grid)")
+    ap.add_argument("--plane", choices=("xz", "yz"), default=None, help="the plane of the --profile case")
+    ap.add_argument("--sim", type=float, default=None, help="simulated seconds of the --profile case (default 2)")
     args = ap.parse_args(argv)
     run("16x8", 0.05, args.solver)  # warm-up (numba compile / cache load)
     run("16x8", 0.05, args.solver, plane="yz")
     run("8x6x6", 0.05, "split")
+    if args.profile:
+        plane = "yz" if args.plane == "yz" else None
+        print_profile(args.profile, args.sim or 2.0, args.solver, plane)
+        return
     cases = [("128x56", 8.0, args.solver, None, TANK), ("64x64", 4.0, args.solver, "yz", TANK),
              ("64x64", 4.0, args.solver, "yz", CIRCULAR)]
     if not args.skip_3d:
@@ -105,7 +210,7 @@ def main(argv=None):
         if args.solver == "auto":
             cases.append(("64x24x28", 2.0, "split", None, TANK))
     print(f"{'tank':>8} {'grid':>10} {'plane':>5} {'solver':>6} {'sim s':>6} {'wall s':>8} {'steps':>6} {'ms/step':>8} "
-          f"{'cell-upd/s':>11} {'wall/sim':>8} {'PCG it':>6} {'F max N':>9} {'vol err':>9}")
+          f"{'cell-upd/s':>11} {'wall/sim':>8} {'PCG it':>6} {'F max N':>9} {'F mean N':>9} {'vol err':>9}")
     walls = {}
     for grid, t_end, solver, plane, tank in cases:
         r = median_run(args.repeat, grid, t_end, solver, plane=plane, tank=tank)
@@ -114,7 +219,7 @@ def main(argv=None):
               f"{r['steps']:6d} "
               f"{r['ms_per_step']:8.2f} {r['cell_updates_per_s']:11.3e} {r['wall_per_sim_s']:8.2f} "
               f"{r['iterations_per_step']:6.1f} "
-              f"{r['f_max_N']:9.0f} {r['volume_error_rel']:9.1e}", flush=True)
+              f"{r['f_max_N']:9.0f} {r['f_mean_N']:9.1f} {r['volume_error_rel']:9.1e}", flush=True)
     if ("64x24x28", "mgcg") in walls and ("64x24x28", "split") in walls:
         print(f"3-D 64x24x28: exact projection (mgcg) / split wall time = "
               f"{walls[('64x24x28', 'mgcg')] / walls[('64x24x28', 'split')]:.2f}")
