@@ -179,6 +179,7 @@ class VofAdvection:
         # a 2-D grid's flat axis (one cell, no flow along it): its sweep is skipped
         self.flat = tuple(n == 1 and dim == 2 for n in shape)
         self.geometry = geometry  # a CutCellGeometry, or None for the box
+        self.merging = getattr(geometry, "merging", None)
         self.m = np.zeros((nx, ny, nz, 3))
         self.alpha = np.zeros((nx, ny, nz))
         self.cc = np.zeros((nx, ny, nz))
@@ -196,6 +197,8 @@ class VofAdvection:
         indicator of the step.
         """
         _indicator(f, self.cc)
+        if self.merging is not None:  # one indicator per merged group of small cells (merging.py)
+            self.merging.group_indicator(f, self.cc)
         vel = (u, v, w)
         axes = (0, 1, 2) if self.parity == 0 else (2, 1, 0)
         self.parity ^= 1
@@ -209,6 +212,8 @@ class VofAdvection:
             else:
                 _sweep_cut(f, self.cc, cour, ax, self.m, self.alpha, self.flux[ax], self.geometry.apertures[ax],
                            self.geometry.theta)
+                if self.merging is not None:  # small cells: their groups back into [0, 1] (merging.py)
+                    self.merging.redistribute(f)
             yield ax, cour, self.flux[ax]
 
     def advect(self, f, u, v, w, dt_s, spacing):

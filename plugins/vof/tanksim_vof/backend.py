@@ -58,6 +58,7 @@ from .plic import level_fractions
 from .pressure import ExactProjection, SplitProjection, effective_pressure
 from .surface import surface_mesh
 from .cutcells import bulkhead_aligned_cells, cut_courant_factors, width_inertia_kgm2
+from .merging import max_face_speed
 from .walls import WALL_MODELS
 
 AIR_DENSITY_KGPM3 = 1.2
@@ -239,6 +240,9 @@ class VofBackend(FluidBackend):
         self._visc_rate = 2.0 * nu_max * float(np.sum(1.0 / self.h ** 2))  # V of the step formula [1/s]
         # per axis the largest a_f / theta of an open face's cells: the VOF's Courant bound in cut cells
         self._cut_courant = np.ones(3) if self.geo is None else cut_courant_factors(self.geo)
+        # cut cells: per face max(1, a_f / min(Theta_L, Theta_R)), small cells counted with their merged group's
+        # open volume Theta (merging.py); the bound then takes each face's own speed (None: the box's, as above)
+        self._face_courant = None if self.geo is None else self.geo.merging.face_factors
         self._theta = np.ones(g.shape) if self.geo is None else self.geo.theta
         self._acour = None if self.geo is None else tuple(np.zeros_like(a) for a in self.geo.apertures)
         self._closed_mq = None if self.geo is None else tuple(np.zeros_like(a) for a in self.geo.apertures)
@@ -348,8 +352,13 @@ class VofBackend(FluidBackend):
     def _stable_dt(self, G, al, om):
         h = self.h
         # max |q| without the temporary of np.abs(q)
-        umax = tuple(max(float(q.max()), -float(q.min())) * kf for q, kf in zip((self.u, self.v, self.w),
-                                                                                 self._cut_courant))
+        if self._face_courant is None:
+            umax = tuple(max(float(q.max()), -float(q.min())) * kf for q, kf in zip((self.u, self.v, self.w),
+                                                                                     self._cut_courant))
+        else:  # cut cells: the largest of each face's |u| a_f / min(Theta_L, Theta_R) (merged groups' Theta)
+            vel = (self.u, self.v, self.w)
+            inflow = self.geo.merging.max_inflow_speeds(*vel)  # a cut cell filled from both sides in one sweep
+            umax = tuple(max(max_face_speed(q, k), s) for q, k, s in zip(vel, self._face_courant, inflow))
         C = sum(um / hh for um, hh in zip(umax, h))
         V = self._visc_rate
         rmax = 0.5 * float(np.linalg.norm(self.ext))

@@ -48,6 +48,7 @@ import numpy as np
 
 from tanksim.validation import require
 
+from .merging import CellMerging
 from .plic import halfspace_fractions
 from .section_clip import line_interval, rect_moments, scaled_rect_moments
 
@@ -90,7 +91,8 @@ class CutCellGeometry:
     Attributes: ``theta`` (nx, ny, nz) open volume fraction; ``apertures`` (ax, ay, az), the flow
     apertures of the faces (shapes of u, v, w; 0 on the outer faces and on bulkheads);
     ``compartment`` (nx,) compartment index of each cell column; ``elements``
-    (:class:`CutWallElements`); ``open_volume_m3``; ``bulkhead_faces``, ``baffle_faces`` (x-face indices).
+    (:class:`CutWallElements`); ``open_volume_m3``; ``bulkhead_faces``, ``baffle_faces`` (x-face indices);
+    ``merging`` (:class:`~tanksim_vof.merging.CellMerging`: the small cells' groups for the VOF).
     """
 
     def __init__(self, grid, section, compartments=()):
@@ -149,6 +151,8 @@ class CutCellGeometry:
         self.open_mask = tuple((a > 0.0).astype(float) for a in self.apertures)
         self.open_volume_m3 = float(self.theta.sum()) * grid.cell_volume_m3
         self.elements = self._elements()
+        #: small cells merged with a neighbour for the VOF and its step bound (:mod:`tanksim_vof.merging`)
+        self.merging = CellMerging(self)
 
     def compartment_volumes_m3(self) -> np.ndarray:
         """Open volume of each compartment [m^3]."""

@@ -1,0 +1,323 @@
+"""Small cut cells merged with a neighbour for the VOF: the Courant bound of a pair, not of a sliver.
+
+A cut cell of open fraction theta << 1 (a sliver of the section in a corner of its cell) takes
+through a face of aperture a the liquid volume a C per step (C = u dt / h), i.e. a C / theta of its
+own open volume: keeping that below the Weymouth-Yue bound 1/2 made the step of a circular tank
+on 64x64 in the y-z plane ~40x shorter than the box's (theta = 0.0034, a = 0.136 next to it).
+
+Cell merging (Kirkpatrick, Armfield & Kent, J. Comput. Phys. 184, 2003; the "minimum open
+fraction" of FAVOR codes, Hirt & Sicilian 1985, without changing the geometry): a cell with
+0 < theta < ``threshold`` is linked to the open neighbour it shares the largest aperture with;
+the linked cells form groups (union-find: a chain of small cells is one group). The sweeps keep
+their face fluxes unchanged (so the momentum transport, which uses the same fluxes, and the
+volume sum theta f V are untouched); after each sweep, a group in which a cell left [0, 1]
+(its small cell took more than its open volume) has the excess or deficit, exactly, shared by
+the group's other cells in proportion to their room (:func:`redistribute`), i.e. the group
+acts as one cell of the group's open volume Theta = sum theta. Groups in bounds are left as
+they are, so a liquid at rest (no flux at all) and every uncut cell are unchanged.
+
+The step's Courant bound per face is then a_f |C_f| / min(Theta_L, Theta_R) <= cfl with Theta
+of a grouped cell its group's volume (:attr:`CellMerging.face_factors`, at least 1: never a
+longer step than the uncut grid's), evaluated with each face's own velocity
+(:func:`max_face_speed`) instead of the largest speed times the largest factor.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+#: cells with an open fraction below this are merged (Theta >= it for most groups: a face factor <= 1/it)
+MERGE_OPEN_FRACTION = 0.5
+
+
+def _find(parent: np.ndarray, i: int) -> int:
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]
+        i = parent[i]
+    return i
+
+
+class CellMerging:
+    """Groups of small cut cells and their merged Courant factors on one :class:`CutCellGeometry`.
+
+    threshold : open fraction below which a cell is merged (0: no merging; the factors are then the
+    per-face a_f / min(theta_L, theta_R)). Attributes: ``members`` (flat cell indices, grouped),
+    ``start`` (offsets of each group in ``members``, one more than groups), ``group_volume``
+    (Theta per cell: its group's open fraction sum, its own theta if ungrouped), ``face_factors``
+    (per axis, the face arrays' shapes: max(1, a_f / min(Theta_L, Theta_R)); 1 on closed faces).
+    """
+
+    def __init__(self, geometry, threshold: float = MERGE_OPEN_FRACTION):
+        th = geometry.theta
+        shape = th.shape
+        n = th.size
+        flat = th.ravel()
+        parent = np.arange(n)
+        aps = geometry.apertures
+        small = np.flatnonzero((flat > 0.0) & (flat < threshold))
+        for c in small:
+            idx = np.unravel_index(c, shape)
+            best, best_a = -1, 0.0
+            for ax in range(3):
+                for side in (0, 1):  # the low face (index idx[ax]) and the high face (idx[ax] + 1)
+                    nb = list(idx)
+                    nb[ax] += 1 if side else -1
+                    if not 0 <= nb[ax] < shape[ax]:
+                        continue
+                    face = list(idx)
+                    face[ax] += side
+                    a = float(aps[ax][tuple(face)])
+                    if a > best_a:
+                        best, best_a = int(np.ravel_multi_index(nb, shape)), a
+            if best >= 0:
+                ra, rb = _find(parent, int(c)), _find(parent, best)
+                if ra != rb:
+                    parent[max(ra, rb)] = min(ra, rb)
+        roots = np.array([_find(parent, i) for i in range(n)])
+        counts = np.bincount(roots, minlength=n)
+        grouped = np.flatnonzero(counts[roots] > 1)
+        order = np.argsort(roots[grouped], kind="stable")
+        self.members = grouped[order].astype(np.int64)
+        r = roots[self.members]
+        self.start = np.flatnonzero(np.r_[True, r[1:] != r[:-1], True]).astype(np.int64) if len(r) else \
+            np.zeros(1, dtype=np.int64)
+        vol = np.bincount(roots, weights=flat, minlength=n)
+        self.group_volume = np.where(counts[roots] > 1, vol[roots], flat).reshape(shape)
+        self.theta_flat = np.ascontiguousarray(flat)
+        self.threshold = float(threshold)
+        self.face_factors = tuple(self._factors(ax, a) for ax, a in enumerate(aps))
+        # the inflow bound's data: each cell's group (its root), the cells it is checked in (every cut or
+        # grouped cell: an uncut cell's faces are all 1, the box's Weymouth-Yue case), the apertures with the
+        # faces inside a group closed (a group's own exchange does not fill it)
+        self.root = roots.astype(np.int64)
+        cut = (flat < 1.0) | (counts[roots] > 1)
+        for ax, a in enumerate(aps):  # a cell with an interior face of aperture below 1 is cut, whatever its theta
+            n_ax = shape[ax]
+            if n_ax < 2:
+                continue
+            part = np.zeros(shape, dtype=bool)
+            inner = tuple(slice(1, n_ax) if d == ax else slice(None) for d in range(3))
+            below = a[inner] < 1.0  # the interior faces 1 .. n-1, between cells f-1 and f
+            part[tuple(slice(0, n_ax - 1) if d == ax else slice(None) for d in range(3))] |= below
+            part[inner] |= below
+            cut |= part.ravel()
+        self.cut_cells = np.flatnonzero(cut & (flat > 0.0)).astype(np.int64)
+        self.ring, self.ring_start = self._rings(aps, shape)
+        self.external_apertures = tuple(self._external(ax, a, roots.reshape(shape)) for ax, a in enumerate(aps))
+        self._acc = np.zeros(n)
+        #: groups brought back into [0, 1] by :meth:`redistribute` so far (a diagnostic)
+        self.corrections = 0
+
+    def _rings(self, aps, shape):
+        """Per group the open cells outside it that share an open face with one of its cells (flat, CSR)."""
+        ring, ring_start = [], [0]
+        for g in range(self.n_groups):
+            mem = self.members[self.start[g]:self.start[g + 1]]
+            inside = set(int(c) for c in mem)
+            out = []
+            for c in mem:
+                idx = np.unravel_index(int(c), shape)
+                for ax in range(3):
+                    for side in (0, 1):
+                        nb = list(idx)
+                        nb[ax] += 1 if side else -1
+                        if not 0 <= nb[ax] < shape[ax]:
+                            continue
+                        face = list(idx)
+                        face[ax] += side
+                        q = int(np.ravel_multi_index(nb, shape))
+                        if aps[ax][tuple(face)] > 0.0 and q not in inside and q not in out:
+                            out.append(q)
+            ring += sorted(out)
+            ring_start.append(len(ring))
+        return np.array(ring, dtype=np.int64), np.array(ring_start, dtype=np.int64)
+
+    @staticmethod
+    def _external(ax: int, a: np.ndarray, roots: np.ndarray) -> np.ndarray:
+        out = np.ascontiguousarray(a, dtype=float).copy()
+        n = roots.shape[ax]
+        if n > 1:
+            inner = tuple(slice(1, n) if d == ax else slice(None) for d in range(3))
+            lo = roots[tuple(slice(0, n - 1) if d == ax else slice(None) for d in range(3))]
+            out[inner] = np.where(lo == roots[inner], 0.0, out[inner])
+        return out
+
+    def max_inflow_speeds(self, u, v, w) -> tuple[float, float, float]:
+        """Per axis, the largest sum over a cut cell's (or group's) two faces along it of the inflow a_f u_f,
+        over its open fraction theta (Theta) [m/s] (see :func:`max_inflow_speed`)."""
+        return tuple(max_inflow_speed(q, self.external_apertures[ax], ax, self.cut_cells, self.root,
+                                      self.group_volume.reshape(-1), self._acc)
+                     for ax, q in enumerate((u, v, w)))
+
+    def group_indicator(self, f: np.ndarray, cc: np.ndarray) -> None:
+        """Set the Weymouth-Yue cell-centred indicator cc (in place) of every group's cells to the group's:
+        1 if its liquid fraction sum theta f / Theta > 1/2 (see :func:`group_indicator`)."""
+        if len(self.members):
+            if not (f.flags.c_contiguous and cc.flags.c_contiguous):
+                raise ValueError("CellMerging.group_indicator: f and cc must be C-contiguous")
+            group_indicator(f.reshape(-1), cc.reshape(-1), self.theta_flat, self.members, self.start)
+
+    @property
+    def n_groups(self) -> int:
+        """Number of merged groups."""
+        return len(self.start) - 1
+
+    def _factors(self, ax: int, a: np.ndarray) -> np.ndarray:
+        out = np.ones(a.shape)
+        n = self.group_volume.shape[ax]
+        if n < 2:
+            return out
+        inner = tuple(slice(1, n) if d == ax else slice(None) for d in range(3))
+        lo = self.group_volume[tuple(slice(0, n - 1) if d == ax else slice(None) for d in range(3))]
+        hi = self.group_volume[inner]
+        den = np.minimum(lo, hi)
+        ap = a[inner]
+        ok = (ap > 0.0) & (den > 0.0)
+        out[inner] = np.where(ok, np.maximum(1.0, ap / np.where(ok, den, 1.0)), 1.0)
+        return out
+
+    def max_factors(self) -> np.ndarray:
+        """Per axis the largest face factor (the old bound's factor with merging)."""
+        return np.array([float(k.max()) for k in self.face_factors])
+
+    def redistribute(self, f: np.ndarray) -> None:
+        """Bring every group's fractions f (open-volume fractions, in place) back into [0, 1], keeping
+        the group's liquid volume sum theta f exactly (see :func:`redistribute`); counts the groups corrected
+        in :attr:`corrections`."""
+        if len(self.members):
+            if not f.flags.c_contiguous:
+                raise ValueError("CellMerging.redistribute: f must be C-contiguous (it is updated in place)")
+            self.corrections += redistribute(f.reshape(-1), self.theta_flat, self.members, self.start, self.ring,
+                                             self.ring_start)
+
+
+@njit(cache=True)
+def _share(f, theta, cells, lo, hi, amount):
+    """Give the liquid volume ``amount`` (cell volumes; < 0: take it) to cells[lo:hi] in proportion to their room
+    theta (1 - f) (their liquid theta f): all of it if they have the room, else fill (empty) them; the rest."""
+    room = 0.0
+    for p in range(lo, hi):
+        c = cells[p]
+        room += theta[c] * ((1.0 - f[c]) if amount > 0.0 else f[c])
+    if room <= 0.0:
+        return amount
+    s = min(abs(amount) / room, 1.0)
+    left = amount
+    for p in range(lo, hi):
+        c = cells[p]
+        d = s * ((1.0 - f[c]) if amount > 0.0 else -f[c])
+        f[c] += d
+        left -= theta[c] * d
+    return left
+
+
+@njit(cache=True)
+def redistribute(f, theta, members, start, ring, ring_start):
+    """Per group (``members[start[g]:start[g+1]]``, flat indices into f and theta): if a cell's f is outside
+    [0, 1], clip it and give the clipped liquid volume theta (f - clip(f)) to the group's cells in
+    proportion to their room theta (1 - f) (an excess) or their liquid theta f (a deficit); what the group
+    has no room for (a small cell that, as a donor, passed more than its own liquid or air: its strip
+    is wider than the cell, here at most ~1e-8 of a cell) goes the same way to the group's open neighbours
+    (``ring[ring_start[g]:ring_start[g+1]]``). Exact to round-off in sum theta f (the round-off goes to the
+    member with the most room). Returns the number of groups corrected."""
+    n_fixed = 0
+    for g in range(len(start) - 1):
+        lo, hi = start[g], start[g + 1]
+        bad = False
+        for p in range(lo, hi):
+            x = f[members[p]]
+            if x < 0.0 or x > 1.0:
+                bad = True
+        if not bad:
+            continue
+        n_fixed += 1
+        excess = 0.0
+        for p in range(lo, hi):
+            c = members[p]
+            x = f[c]
+            if x > 1.0:
+                excess += theta[c] * (x - 1.0)
+                f[c] = 1.0
+            elif x < 0.0:
+                excess += theta[c] * x
+                f[c] = 0.0
+        left = _share(f, theta, members, lo, hi, excess)
+        if abs(left) > 1e-14 * abs(excess):
+            left = _share(f, theta, ring, ring_start[g], ring_start[g + 1], left)
+        if left != 0.0:
+            best = members[lo]
+            best_r = -1.0
+            for p in range(lo, hi):
+                c = members[p]
+                r = theta[c] * ((1.0 - f[c]) if left > 0.0 else f[c])
+                if r > best_r:
+                    best_r = r
+                    best = c
+            f[best] += left / theta[best]
+    return n_fixed
+
+
+@njit(cache=True)
+def max_face_speed(q, k):
+    """max over faces of |q| k (q a face velocity array [m/s], k its face factors): the Courant speed [m/s]."""
+    m = 0.0
+    qf = q.ravel()
+    kf = k.ravel()
+    for i in range(qf.size):
+        s = abs(qf[i]) * kf[i]
+        if s > m:
+            m = s
+    return m
+
+
+@njit(cache=True)
+def max_inflow_speed(q, a_ext, ax, cells, root, Theta, acc):
+    """max over the cut cells (flat indices ``cells``) of the inflow sum_f max(0, +-a_f q_f) over the two faces
+    of axis ``ax`` of the cell's group (faces inside a group have a_ext = 0), divided by the group's open
+    fraction Theta [m/s]. Weymouth-Yue's sweep stays in [0, 1] when the outflow of each face is within half
+    the donor's open volume (the face bound) *and* the inflow from both sides together within half the
+    receiver's: in an uncut cell this is the face bound of a divergence-free flow, but a cut cell's two
+    apertures differ and the flow that turns along the wall compresses it within one sweep. ``acc`` (one
+    entry per cell, zero on entry and on return) accumulates per group."""
+    n0, n1, n2 = q.shape[0] - (1 if ax == 0 else 0), q.shape[1] - (1 if ax == 1 else 0), \
+        q.shape[2] - (1 if ax == 2 else 0)
+    di = 1 if ax == 0 else 0
+    dj = 1 if ax == 1 else 0
+    dk = 1 if ax == 2 else 0
+    for p in range(len(cells)):
+        c = cells[p]
+        i = c // (n1 * n2)
+        j = (c // n2) % n1
+        k = c % n2
+        s = max(0.0, a_ext[i, j, k] * q[i, j, k]) + max(0.0, -a_ext[i + di, j + dj, k + dk] * q[i + di, j + dj, k + dk])
+        acc[root[c]] += s
+    m = 0.0
+    for p in range(len(cells)):
+        c = cells[p]
+        r = root[c]
+        if Theta[c] > 0.0:
+            m = max(m, acc[r] / Theta[c])
+    for p in range(len(cells)):
+        acc[root[cells[p]]] = 0.0
+    return m
+
+
+@njit(cache=True)
+def group_indicator(f, cc, theta, members, start):
+    """cc <- 1 if the group's sum theta f / sum theta > 1/2, else 0, for every cell of every group. With one
+    indicator per group the sweep's dilatation term cc (a C_hi - a C_lo) of the group's cells sums to the
+    group's own (its inner faces cancel), so the group is swept as one Weymouth-Yue cell: a small cell that
+    fills in one sweep and empties in the next (its apertures differ along the two axes) is compensated
+    within the sweep as its neighbour is, and no liquid piles up in it beyond its open volume."""
+    for g in range(len(start) - 1):
+        lo, hi = start[g], start[g + 1]
+        liq = 0.0
+        vol = 0.0
+        for p in range(lo, hi):
+            c = members[p]
+            liq += theta[c] * f[c]
+            vol += theta[c]
+        val = 1.0 if liq > 0.5 * vol else 0.0
+        for p in range(lo, hi):
+            cc[members[p]] = val
