@@ -58,7 +58,6 @@ from .plic import level_fractions
 from .pressure import ExactProjection, SplitProjection, effective_pressure
 from .surface import surface_mesh
 from .cutcells import bulkhead_aligned_cells, cut_courant_factors, width_inertia_kgm2
-from .merging import max_face_speed
 from .walls import WALL_MODELS
 
 AIR_DENSITY_KGPM3 = 1.2
@@ -355,10 +354,8 @@ class VofBackend(FluidBackend):
         if self._face_courant is None:
             umax = tuple(max(float(q.max()), -float(q.min())) * kf for q, kf in zip((self.u, self.v, self.w),
                                                                                      self._cut_courant))
-        else:  # cut cells: the largest of each face's |u| a_f / min(Theta_L, Theta_R) (merged groups' Theta)
-            vel = (self.u, self.v, self.w)
-            inflow = self.geo.merging.max_inflow_speeds(*vel)  # a cut cell filled from both sides in one sweep
-            umax = tuple(max(max_face_speed(q, k), s) for q, k, s in zip(vel, self._face_courant, inflow))
+        else:  # cut cells: each face's |u| a_f / min(Theta_L, Theta_R) (merged groups' Theta), two-sided inflow
+            umax = self.geo.merging.courant_speeds(self.u, self.v, self.w)
         C = sum(um / hh for um, hh in zip(umax, h))
         V = self._visc_rate
         rmax = 0.5 * float(np.linalg.norm(self.ext))

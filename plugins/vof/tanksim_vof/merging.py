@@ -19,7 +19,9 @@ they are, so a liquid at rest (no flux at all) and every uncut cell are unchange
 The step's Courant bound per face is then a_f |C_f| / min(Theta_L, Theta_R) <= cfl with Theta
 of a grouped cell its group's volume (:attr:`CellMerging.face_factors`, at least 1: never a
 longer step than the uncut grid's), evaluated with each face's own velocity
-(:func:`max_face_speed`) instead of the largest speed times the largest factor.
+(:meth:`CellMerging.courant_speeds`) instead of the largest speed times the largest factor; and, since a
+cut cell's two apertures along an axis differ, by the inflow through both of them together
+(:func:`max_inflow_speed`).
 """
 
 from __future__ import annotations
@@ -87,27 +89,18 @@ class CellMerging:
         self.theta_flat = np.ascontiguousarray(flat)
         self.threshold = float(threshold)
         self.face_factors = tuple(self._factors(ax, a) for ax, a in enumerate(aps))
-        # the inflow bound's data: each cell's group (its root), the cells it is checked in (every cut or
-        # grouped cell: an uncut cell's faces are all 1, the box's Weymouth-Yue case), the apertures with the
-        # faces inside a group closed (a group's own exchange does not fill it)
-        self.root = roots.astype(np.int64)
-        cut = (flat < 1.0) | (counts[roots] > 1)
-        for ax, a in enumerate(aps):  # a cell with an interior face of aperture below 1 is cut, whatever its theta
-            n_ax = shape[ax]
-            if n_ax < 2:
-                continue
-            part = np.zeros(shape, dtype=bool)
-            inner = tuple(slice(1, n_ax) if d == ax else slice(None) for d in range(3))
-            below = a[inner] < 1.0  # the interior faces 1 .. n-1, between cells f-1 and f
-            part[tuple(slice(0, n_ax - 1) if d == ax else slice(None) for d in range(3))] |= below
-            part[inner] |= below
-            cut |= part.ravel()
-        self.cut_cells = np.flatnonzero(cut & (flat > 0.0)).astype(np.int64)
+        # the faces whose factor exceeds 1 (flat indices, factors): the few the step bound looks at one by one
+        self._steep = tuple((np.flatnonzero(k > 1.0).astype(np.int64), np.ascontiguousarray(k.ravel()[k.ravel() > 1.0]))
+                            for k in self.face_factors)
+        # the inflow bound's lists per axis (None: a flat axis): the cells not like the box's along it, and the groups
+        self._inflow = tuple(self._inflow_lists(ax, a, roots.reshape(shape), counts[roots].reshape(shape) > 1)
+                             for ax, a in enumerate(aps))
         self.ring, self.ring_start = self._rings(aps, shape)
-        self.external_apertures = tuple(self._external(ax, a, roots.reshape(shape)) for ax, a in enumerate(aps))
-        self._acc = np.zeros(n)
-        #: groups brought back into [0, 1] by :meth:`redistribute` so far (a diagnostic)
+        #: groups brought back into [0, 1] by :meth:`redistribute` so far, and of those the ones that needed their
+        #: open neighbours (diagnostics)
         self.corrections = 0
+        self.spills = 0
+        self.spilled_volume = 0.0  # |liquid volume| the spills moved [cell volumes]
 
     def _rings(self, aps, shape):
         """Per group the open cells outside it that share an open face with one of its cells (flat, CSR)."""
@@ -133,22 +126,51 @@ class CellMerging:
             ring_start.append(len(ring))
         return np.array(ring, dtype=np.int64), np.array(ring_start, dtype=np.int64)
 
-    @staticmethod
-    def _external(ax: int, a: np.ndarray, roots: np.ndarray) -> np.ndarray:
-        out = np.ascontiguousarray(a, dtype=float).copy()
-        n = roots.shape[ax]
-        if n > 1:
-            inner = tuple(slice(1, n) if d == ax else slice(None) for d in range(3))
-            lo = roots[tuple(slice(0, n - 1) if d == ax else slice(None) for d in range(3))]
-            out[inner] = np.where(lo == roots[inner], 0.0, out[inner])
-        return out
+    def _inflow_lists(self, ax: int, a: np.ndarray, roots: np.ndarray, grouped: np.ndarray):
+        """Flat face indices (of the a-faces' array) of the two faces along ``ax`` and their apertures, for (1) the
+        ungrouped open cells whose two apertures are not both their theta (an uncut cell's 1: the box's case,
+        whose face bound suffices) and (2) the groups' cells (CSR by group, the faces inside a group closed:
+        a group's own exchange does not fill it); with 1/theta, 1/Theta."""
+        shape = self.group_volume.shape
+        n_ax = shape[ax]
+        if n_ax < 2:
+            return None
+        th = self.theta_flat.reshape(shape)
+        idx = np.indices(shape)
+        hi_idx = idx.copy()
+        hi_idx[ax] += 1
+        lo_face = np.ravel_multi_index(tuple(idx), a.shape)
+        hi_face = np.ravel_multi_index(tuple(hi_idx), a.shape)
+        a_lo, a_hi = a.ravel()[lo_face].copy(), a.ravel()[hi_face].copy()
+        nb_lo = idx.copy()
+        nb_lo[ax] = np.maximum(idx[ax] - 1, 0)
+        nb_hi = idx.copy()
+        nb_hi[ax] = np.minimum(idx[ax] + 1, n_ax - 1)
+        # a face inside a group carries none of the group's inflow
+        a_lo[(roots[tuple(nb_lo)] == roots) & (idx[ax] > 0) & grouped] = 0.0
+        a_hi[(roots[tuple(nb_hi)] == roots) & (idx[ax] < n_ax - 1) & grouped] = 0.0
+        outer_lo, outer_hi = idx[ax] == 0, idx[ax] == n_ax - 1  # the domain's closed faces carry no flow
+        boxlike = (outer_lo | (a_lo == th)) & (outer_hi | (a_hi == th))
+        single = (th > 0.0) & ~grouped & ~boxlike
+        mem = np.unravel_index(self.members, shape)
+        inv_group = 1.0 / self.group_volume.ravel()[self.members[self.start[:-1]]] if self.n_groups else np.zeros(0)
+        return (lo_face[single].astype(np.int64), hi_face[single].astype(np.int64), a_lo[single], a_hi[single],
+                1.0 / th[single], lo_face[mem].astype(np.int64), hi_face[mem].astype(np.int64), a_lo[mem], a_hi[mem],
+                self.start, inv_group)
+
+    def courant_speeds(self, u, v, w) -> tuple[float, float, float]:
+        """Per axis the Courant speed of the step bound [m/s]: the largest of |u_f| max(1, a_f / min(Theta_L,
+        Theta_R)) over the faces and of the cut cells' two-sided inflow (:meth:`max_inflow_speeds`)."""
+        out = []
+        for q, (faces, k), inflow in zip((u, v, w), self._steep, self.max_inflow_speeds(u, v, w)):
+            out.append(max(float(q.max()), -float(q.min()), max_face_speed(q, faces, k), inflow))
+        return tuple(out)
 
     def max_inflow_speeds(self, u, v, w) -> tuple[float, float, float]:
         """Per axis, the largest sum over a cut cell's (or group's) two faces along it of the inflow a_f u_f,
         over its open fraction theta (Theta) [m/s] (see :func:`max_inflow_speed`)."""
-        return tuple(max_inflow_speed(q, self.external_apertures[ax], ax, self.cut_cells, self.root,
-                                      self.group_volume.reshape(-1), self._acc)
-                     for ax, q in enumerate((u, v, w)))
+        return tuple(0.0 if lists is None else max_inflow_speed(q, *lists)
+                     for q, lists in zip((u, v, w), self._inflow))
 
     def group_indicator(self, f: np.ndarray, cc: np.ndarray) -> None:
         """Set the Weymouth-Yue cell-centred indicator cc (in place) of every group's cells to the group's:
@@ -184,12 +206,15 @@ class CellMerging:
     def redistribute(self, f: np.ndarray) -> None:
         """Bring every group's fractions f (open-volume fractions, in place) back into [0, 1], keeping
         the group's liquid volume sum theta f exactly (see :func:`redistribute`); counts the groups corrected
-        in :attr:`corrections`."""
+        in :attr:`corrections` (:attr:`spills`: those that needed their neighbours)."""
         if len(self.members):
             if not f.flags.c_contiguous:
                 raise ValueError("CellMerging.redistribute: f must be C-contiguous (it is updated in place)")
-            self.corrections += redistribute(f.reshape(-1), self.theta_flat, self.members, self.start, self.ring,
-                                             self.ring_start)
+            fixed, spilled, vol = redistribute(f.reshape(-1), self.theta_flat, self.members, self.start, self.ring,
+                                               self.ring_start)
+            self.corrections += fixed
+            self.spills += spilled
+            self.spilled_volume += vol
 
 
 @njit(cache=True)
@@ -220,8 +245,11 @@ def redistribute(f, theta, members, start, ring, ring_start):
     has no room for (a small cell that, as a donor, passed more than its own liquid or air: its strip
     is wider than the cell, here at most ~1e-8 of a cell) goes the same way to the group's open neighbours
     (``ring[ring_start[g]:ring_start[g+1]]``). Exact to round-off in sum theta f (the round-off goes to the
-    member with the most room). Returns the number of groups corrected."""
+    member with the most room). Returns the numbers of groups corrected and of those that spilled, and the
+    liquid volume the spills moved (cell volumes, absolute)."""
     n_fixed = 0
+    n_spilled = 0
+    moved = 0.0
     for g in range(len(start) - 1):
         lo, hi = start[g], start[g + 1]
         bad = False
@@ -244,6 +272,8 @@ def redistribute(f, theta, members, start, ring, ring_start):
                 f[c] = 0.0
         left = _share(f, theta, members, lo, hi, excess)
         if abs(left) > 1e-14 * abs(excess):
+            n_spilled += 1
+            moved += abs(left)
             left = _share(f, theta, ring, ring_start[g], ring_start[g + 1], left)
         if left != 0.0:
             best = members[lo]
@@ -255,51 +285,43 @@ def redistribute(f, theta, members, start, ring, ring_start):
                     best_r = r
                     best = c
             f[best] += left / theta[best]
-    return n_fixed
+    return n_fixed, n_spilled, moved
 
 
 @njit(cache=True)
-def max_face_speed(q, k):
-    """max over faces of |q| k (q a face velocity array [m/s], k its face factors): the Courant speed [m/s]."""
+def max_face_speed(q, faces, k):
+    """max over the listed faces (flat indices) of |q| k [m/s]: with the faces whose factor k exceeds 1, and the
+    largest |q| of all faces (factor >= 1 everywhere), the largest |q| k of the grid."""
+    qf = q.reshape(-1)
     m = 0.0
-    qf = q.ravel()
-    kf = k.ravel()
-    for i in range(qf.size):
-        s = abs(qf[i]) * kf[i]
+    for p in range(len(faces)):
+        s = abs(qf[faces[p]]) * k[p]
         if s > m:
             m = s
     return m
 
 
 @njit(cache=True)
-def max_inflow_speed(q, a_ext, ax, cells, root, Theta, acc):
-    """max over the cut cells (flat indices ``cells``) of the inflow sum_f max(0, +-a_f q_f) over the two faces
-    of axis ``ax`` of the cell's group (faces inside a group have a_ext = 0), divided by the group's open
-    fraction Theta [m/s]. Weymouth-Yue's sweep stays in [0, 1] when the outflow of each face is within half
-    the donor's open volume (the face bound) *and* the inflow from both sides together within half the
-    receiver's: in an uncut cell this is the face bound of a divergence-free flow, but a cut cell's two
-    apertures differ and the flow that turns along the wall compresses it within one sweep. ``acc`` (one
-    entry per cell, zero on entry and on return) accumulates per group."""
-    n0, n1, n2 = q.shape[0] - (1 if ax == 0 else 0), q.shape[1] - (1 if ax == 1 else 0), \
-        q.shape[2] - (1 if ax == 2 else 0)
-    di = 1 if ax == 0 else 0
-    dj = 1 if ax == 1 else 0
-    dk = 1 if ax == 2 else 0
-    for p in range(len(cells)):
-        c = cells[p]
-        i = c // (n1 * n2)
-        j = (c // n2) % n1
-        k = c % n2
-        s = max(0.0, a_ext[i, j, k] * q[i, j, k]) + max(0.0, -a_ext[i + di, j + dj, k + dk] * q[i + di, j + dj, k + dk])
-        acc[root[c]] += s
+def max_inflow_speed(q, lo, hi, a_lo, a_hi, inv_theta, g_lo, g_hi, g_alo, g_ahi, g_start, g_inv):
+    """max over the listed cut cells, and over the groups, of the inflow max(0, a_lo q_lo) + max(0, -a_hi q_hi)
+    through the two faces along the axis of q (flat face indices lo, hi), over the open fraction theta (Theta)
+    [m/s]. Weymouth-Yue's sweep stays in [0, 1] when each face's outflow is within half the donor's open
+    volume (the face bound) *and* the inflow from both sides together within half the receiver's: in an
+    uncut cell the face bound of a divergence-free flow suffices (the box), but a cut cell's two apertures
+    differ, and the flow that turns along the wall compresses it within one sweep."""
+    qf = q.reshape(-1)
     m = 0.0
-    for p in range(len(cells)):
-        c = cells[p]
-        r = root[c]
-        if Theta[c] > 0.0:
-            m = max(m, acc[r] / Theta[c])
-    for p in range(len(cells)):
-        acc[root[cells[p]]] = 0.0
+    for p in range(len(lo)):
+        s = (max(0.0, a_lo[p] * qf[lo[p]]) + max(0.0, -a_hi[p] * qf[hi[p]])) * inv_theta[p]
+        if s > m:
+            m = s
+    for g in range(len(g_start) - 1):
+        s = 0.0
+        for p in range(g_start[g], g_start[g + 1]):
+            s += max(0.0, g_alo[p] * qf[g_lo[p]]) + max(0.0, -g_ahi[p] * qf[g_hi[p]])
+        s *= g_inv[g]
+        if s > m:
+            m = s
     return m
 
 

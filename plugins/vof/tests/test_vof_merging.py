@@ -68,14 +68,14 @@ def test_redistribute_keeps_the_volume_and_the_bounds():
     ring_start = np.array([0, 2, 2], dtype=np.int64)
     f = np.array([40.0, 0.3, 0.95, 0.5, 0.2, 0.7, 0.1])  # group 0: its small cell overfilled; group 1 in bounds
     before = f.copy()
-    assert redistribute(f, theta, members, start, ring, ring_start) == 1
+    assert redistribute(f, theta, members, start, ring, ring_start) [:2] == (1, 0)
     assert np.dot(theta, f) == pytest.approx(np.dot(theta, before), rel=1e-15, abs=0)
     assert f.min() >= 0.0 and f.max() <= 1.0
     assert np.array_equal(f[[3, 4, 5, 6]], before[[3, 4, 5, 6]])  # room in the group: the ring untouched
     # no room left in the group (all full after the clip): the rest goes to its open neighbours
     f = np.array([1.0 + 0.2 / 0.004, 1.0, 1.0, 0.5, 0.2, 0.7, 0.1])
     before = f.copy()
-    redistribute(f, theta, members, start, ring, ring_start)
+    assert redistribute(f, theta, members, start, ring, ring_start) [:2] == (1, 1)
     assert np.dot(theta, f) == pytest.approx(np.dot(theta, before), rel=1e-15, abs=0)
     assert f.max() <= 1.0 and f[3] + f[4] == pytest.approx(0.7 + 0.2)
     # a deficit (a small donor that passed more liquid than it held)
@@ -86,8 +86,8 @@ def test_redistribute_keeps_the_volume_and_the_bounds():
     assert f.min() >= 0.0
 
 
-def _lateral_run(tank, grid, t_end_s, plane="yz", axis=1, comps=False):
-    """3 m/s^2 along ``axis`` for the first half, then free; per 10 ms call the worst volume error (whole and
+def _lateral_run(tank, grid, t_end_s, plane="yz", axis=1, comps=False, force_s=None):
+    """3 m/s^2 along ``axis`` for ``force_s`` (default: the first half), then free; per 10 ms call the worst volume error (whole and
     per compartment) and bound violation; returns (backend, worst volume error, worst bound violation)."""
     b = VofBackend(tank, WATER, 0.5, grid=grid, **({"plane": plane} if plane else {}))
     b.initialize(TankMotion.at_rest())
@@ -100,7 +100,7 @@ def _lateral_run(tank, grid, t_end_s, plane="yz", axis=1, comps=False):
     for i in range(int(round(t_end_s / 0.01))):
         t = (i + 1) * 0.01
         acc = [0.0, 0.0, 0.0]
-        acc[axis] = 3.0 if t <= 0.5 * t_end_s else 0.0
+        acc[axis] = 3.0 if t <= (0.5 * t_end_s if force_s is None else force_s) else 0.0
         b.advance(TankMotion(time_s=t, acceleration_mps2=acc), 0.01)
         d = b.diagnostics()
         verr = max(verr, abs(d["volume_error_rel"]))
@@ -135,4 +135,17 @@ def test_merged_cells_conserve_and_stay_bounded_in_xz_and_3d(grid, plane, axis, 
                                                                 Compartment(-0.5, 2.0)))
     b, verr, fbad = _lateral_run(tank, grid, 1.0, plane, axis, comps)
     assert b.geo.merging.n_groups > 0
+    assert verr < 1e-12 and fbad < 1e-12
+
+
+def test_one_indicator_per_group_keeps_the_liquid_in_its_group():
+    # bench_vof.py's circular case on 64x64 to 1.4 s (3 m/s^2 lateral): at 1.325 s a sliver (theta 0.0034, merged
+    # with a cell of 0.857) is filled through its aperture-0.136 face in the y sweep and emptied through its
+    # z face in the next; with its own indicator (0) the y sweep piles 2.3x its open volume into it, more than
+    # its full group has room for, and 6.8e-3 cell volumes went to the group's neighbours over 4 s. With
+    # the group's indicator the group takes it as one cell: what still leaves a group is the residue of a
+    # sliver donor's strip wider than the sliver, measured 1.8e-8 cell volumes over 4 s; 1e-6 parts the two.
+    b, verr, fbad = _lateral_run(CIRCLE, "64x64", 1.4, force_s=1.4)
+    assert b.geo.merging.corrections > 0
+    assert b.geo.merging.spilled_volume < 1e-6
     assert verr < 1e-12 and fbad < 1e-12
