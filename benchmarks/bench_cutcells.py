@@ -8,7 +8,7 @@ Cases (water, half full, 10 ms vehicle steps): the circular tank of the box's se
 length 4 m) in the y-z plane on 64x64, 3 m/s^2 lateral for 2 s then free, 4 s (``benchmarks/bench_vof.py``'s
 case); with ``--more`` also x-z 128x56 braking (4 m/s^2 for 3 s, 4 s) and 3-D 32x24x24 lateral (1 s).
 
-    python benchmarks/bench_cutcells.py [--repeat 3] [--more] [--new-only]
+    python benchmarks/bench_cutcells.py [--repeat 3] [--more] [--skip-yz] [--new-only]
 """
 
 from __future__ import annotations
@@ -52,9 +52,12 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--more", action="store_true", help="also an x-z and a 3-D circular case")
     ap.add_argument("--new-only", action="store_true", help="skip the old bound (slow)")
+    ap.add_argument("--skip-yz", action="store_true", help="skip the two y-z cases (with --more: x-z and 3-D only)")
     args = ap.parse_args(argv)
     run(CIRCULAR, "16x16", 0.05, "yz", True, False)  # warm-up (numba compile / cache load)
     cases = [("box y-z", BOX, "64x64", 4.0, "yz", True), ("circ y-z", CIRCULAR, "64x64", 4.0, "yz", True)]
+    if args.skip_yz:
+        cases = []
     if args.more:
         cases += [("circ x-z", CIRCULAR, "128x56", 4.0, None, False), ("circ 3-D", CIRCULAR, "32x24x24", 1.0, None, True)]
     print(f"{'case':>9} {'grid':>9} {'mode':>4} {'steps':>6} {'wall s':>8} {'max vol err':>11} {'f min':>9} {'f max':>12}")

@@ -149,3 +149,42 @@ def test_one_indicator_per_group_keeps_the_liquid_in_its_group():
     assert b.geo.merging.corrections > 0
     assert b.geo.merging.spilled_volume < 1e-6
     assert verr < 1e-12 and fbad < 1e-12
+
+
+def test_step_speeds_against_a_hand_count():
+    # independent count on the y-z 20x16 circle: one face's speed times its factor a / min(Theta), and the
+    # two-sided inflow (a_lo v_lo + a_hi |v_hi|) / theta of an ungrouped cut cell whose two y-apertures differ
+    geo = _geometry(CIRCLE.section, (1, 20, 16))
+    m = geo.merging
+    th, ay = geo.theta[0], geo.apertures[1][0]
+    grouped = np.zeros(th.size, dtype=bool)
+    grouped[m.members] = True
+    grouped = grouped.reshape(th.shape)
+    cand = [(j, k) for j in range(1, 19) for k in range(16) if 0.5 <= th[j, k] < 1.0 and not grouped[j, k]
+            and not grouped[j - 1, k] and not grouped[j + 1, k] and ay[j, k] != ay[j + 1, k] and ay[j, k] > 0
+            and ay[j + 1, k] > 0]
+    j, k = cand[0]
+    shape = (1, 20, 16)
+    u, v, w = np.zeros((2, 20, 16)), np.zeros((1, 21, 16)), np.zeros((1, 20, 17))
+    v[0, j, k], v[0, j + 1, k] = 0.3, -0.2  # into the cell from both sides
+    expect_in = (ay[j, k] * 0.3 + ay[j + 1, k] * 0.2) / th[j, k]
+    theta_l, theta_r = m.group_volume[0, j - 1, k], m.group_volume[0, j + 1, k]
+    expect_face = max(0.3 * max(1.0, ay[j, k] / min(theta_l, th[j, k])),
+                      0.2 * max(1.0, ay[j + 1, k] / min(th[j, k], theta_r)))
+    assert m.max_inflow_speeds(u, v, w)[1] == pytest.approx(expect_in, rel=1e-14)
+    assert m.courant_speeds(u, v, w)[1] == pytest.approx(max(expect_in, expect_face), rel=1e-14)
+    assert m.courant_speeds(u, v, w)[2] == 0.0 and shape == geo.theta.shape
+    # a group: the faces inside it carry nothing, the ones around it count against Theta
+    g0 = m.members[m.start[0]:m.start[1]]
+    cells = [np.unravel_index(c, shape) for c in g0]
+    v[...] = 0.0
+    ins = 0.0
+    for (_, jj, kk) in cells:
+        for face, sign in ((jj, 1.0), (jj + 1, -1.0)):
+            other = jj - 1 if face == jj else jj + 1
+            inside = 0 <= other < 20 and (0, other, kk) in cells
+            v[0, face, kk] = sign * 0.1
+            if not inside:
+                ins += 0.1 * ay[face, kk]
+    got = m.max_inflow_speeds(u, v, w)[1]
+    assert got == pytest.approx(ins / m.group_volume[cells[0]], rel=1e-14)
