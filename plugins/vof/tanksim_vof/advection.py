@@ -27,7 +27,8 @@ of index-space width a |c| / theta_donor; the sweep updates the open volumes,
 
 so with the projected velocity's discrete divergence div(a u) = 0 the liquid volume
 sum theta f V is conserved to round-off, and no liquid enters a solid cell (all its
-apertures are 0).
+apertures are 0). Small cut cells are merged with a neighbour (:mod:`tanksim_vof.merging`: their
+indicator, and after each sweep their groups' fractions brought back into [0, 1], exactly).
 """
 
 from __future__ import annotations

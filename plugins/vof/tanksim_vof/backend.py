@@ -349,6 +349,9 @@ class VofBackend(FluidBackend):
         return G, al, om
 
     def _stable_dt(self, G, al, om):
+        """The adaptive step [s] (module docstring). Cut cells: the Courant speeds are each face's |u| times
+        max(1, a_f / min(Theta_L, Theta_R)), small cells counted with their merged group's open volume, and the
+        cut cells' inflow through both faces along an axis (:meth:`tanksim_vof.merging.CellMerging.courant_speeds`)."""
         h = self.h
         # max |q| without the temporary of np.abs(q)
         if self._face_courant is None:

@@ -14,7 +14,10 @@ volume sum theta f V are untouched); after each sweep, a group in which a cell l
 (its small cell took more than its open volume) has the excess or deficit, exactly, shared by
 the group's other cells in proportion to their room (:func:`redistribute`), i.e. the group
 acts as one cell of the group's open volume Theta = sum theta. Groups in bounds are left as
-they are, so a liquid at rest (no flux at all) and every uncut cell are unchanged.
+they are, so a liquid at rest (no flux at all) and every uncut cell are unchanged. For the group
+to have the room, a small cell sweeps with the Weymouth-Yue indicator of its group's largest
+cell (:func:`anchor_indicator`); what a group still has no room for (a small donor's strip
+wider than the cell: ~2e-8 cell volumes over a 4 s slosh on 64x64) goes to its open neighbours.
 
 The step's Courant bound per face is then a_f |C_f| / min(Theta_L, Theta_R) <= cfl with Theta
 of a grouped cell its group's volume (:attr:`CellMerging.face_factors`, at least 1: never a
@@ -87,6 +90,14 @@ class CellMerging:
         vol = np.bincount(roots, weights=flat, minlength=n)
         self.group_volume = np.where(counts[roots] > 1, vol[roots], flat).reshape(shape)
         self.theta_flat = np.ascontiguousarray(flat)
+        # per group its largest cell (the anchor), and the group's small cells with their anchor (group_indicator)
+        anchors = np.array([self.members[a + int(np.argmax(flat[self.members[a:b]]))]
+                            for a, b in zip(self.start[:-1], self.start[1:])], dtype=np.int64)
+        sizes = np.diff(self.start)
+        anchor_of = np.repeat(anchors, sizes) if len(anchors) else np.zeros(0, dtype=np.int64)
+        is_small = flat[self.members] < threshold
+        self.small_members = self.members[is_small]
+        self.small_anchor = anchor_of[is_small]
         self.threshold = float(threshold)
         self.face_factors = tuple(self._factors(ax, a) for ax, a in enumerate(aps))
         # the faces whose factor exceeds 1 (flat indices, factors): the few the step bound looks at one by one
@@ -173,12 +184,13 @@ class CellMerging:
                      for q, lists in zip((u, v, w), self._inflow))
 
     def group_indicator(self, f: np.ndarray, cc: np.ndarray) -> None:
-        """Set the Weymouth-Yue cell-centred indicator cc (in place) of every group's cells to the group's:
-        1 if its liquid fraction sum theta f / Theta > 1/2 (see :func:`group_indicator`)."""
-        if len(self.members):
-            if not (f.flags.c_contiguous and cc.flags.c_contiguous):
-                raise ValueError("CellMerging.group_indicator: f and cc must be C-contiguous")
-            group_indicator(f.reshape(-1), cc.reshape(-1), self.theta_flat, self.members, self.start)
+        """Give the small cells of every group the Weymouth-Yue cell-centred indicator cc (in place) of their
+        group's largest cell (see :func:`anchor_indicator`); ``f`` is not used (the group's cells keep their
+        fractions)."""
+        if len(self.small_members):
+            if not cc.flags.c_contiguous:
+                raise ValueError("CellMerging.group_indicator: cc must be C-contiguous")
+            anchor_indicator(cc.reshape(-1), self.small_members, self.small_anchor)
 
     @property
     def n_groups(self) -> int:
@@ -326,20 +338,11 @@ def max_inflow_speed(q, lo, hi, a_lo, a_hi, inv_theta, g_lo, g_hi, g_alo, g_ahi,
 
 
 @njit(cache=True)
-def group_indicator(f, cc, theta, members, start):
-    """cc <- 1 if the group's sum theta f / sum theta > 1/2, else 0, for every cell of every group. With one
-    indicator per group the sweep's dilatation term cc (a C_hi - a C_lo) of the group's cells sums to the
-    group's own (its inner faces cancel), so the group is swept as one Weymouth-Yue cell: a small cell that
-    fills in one sweep and empties in the next (its apertures differ along the two axes) is compensated
-    within the sweep as its neighbour is, and no liquid piles up in it beyond its open volume."""
-    for g in range(len(start) - 1):
-        lo, hi = start[g], start[g + 1]
-        liq = 0.0
-        vol = 0.0
-        for p in range(lo, hi):
-            c = members[p]
-            liq += theta[c] * f[c]
-            vol += theta[c]
-        val = 1.0 if liq > 0.5 * vol else 0.0
-        for p in range(lo, hi):
-            cc[members[p]] = val
+def anchor_indicator(cc, small, anchor):
+    """cc of each small cell (flat indices ``small``) <- cc of its group's largest cell (``anchor``). A small cell
+    filled through one face in one sweep and emptied through another in the next (its apertures differ along
+    the two axes) with its own indicator 0 piles up in that sweep up to a few times its open volume, more
+    than its full group may have room for; with its anchor's indicator the sweep's dilatation term cc (a C_hi
+    - a C_lo) compensates it within the sweep as it does in the anchor."""
+    for p in range(len(small)):
+        cc[small[p]] = cc[anchor[p]]

@@ -138,13 +138,13 @@ def test_merged_cells_conserve_and_stay_bounded_in_xz_and_3d(grid, plane, axis, 
     assert verr < 1e-12 and fbad < 1e-12
 
 
-def test_one_indicator_per_group_keeps_the_liquid_in_its_group():
+def test_the_anchor_indicator_keeps_the_liquid_in_its_group():
     # bench_vof.py's circular case on 64x64 to 1.4 s (3 m/s^2 lateral): at 1.325 s a sliver (theta 0.0034, merged
     # with a cell of 0.857) is filled through its aperture-0.136 face in the y sweep and emptied through its
     # z face in the next; with its own indicator (0) the y sweep piles 2.3x its open volume into it, more than
-    # its full group has room for, and 6.8e-3 cell volumes went to the group's neighbours over 4 s. With
-    # the group's indicator the group takes it as one cell: what still leaves a group is the residue of a
-    # sliver donor's strip wider than the sliver, measured 1.8e-8 cell volumes over 4 s; 1e-6 parts the two.
+    # its full group has room for, and 6.8e-3 cell volumes went to the group's neighbours over 4 s. With its
+    # anchor's indicator it is compensated within the sweep: what still leaves a group is the residue of a
+    # sliver donor's strip wider than the sliver, measured 2.1e-8 cell volumes over 4 s; 1e-6 parts the two.
     b, verr, fbad = _lateral_run(CIRCLE, "64x64", 1.4, force_s=1.4)
     assert b.geo.merging.corrections > 0
     assert b.geo.merging.spilled_volume < 1e-6
