@@ -9,6 +9,17 @@ length 4 m) in the y-z plane on 64x64, 3 m/s^2 lateral for 2 s then free, 4 s (`
 case); with ``--more`` also x-z 128x56 braking (4 m/s^2 for 3 s, 4 s) and 3-D 32x24x24 lateral (1 s).
 
     python benchmarks/bench_cutcells.py [--repeat 3] [--more] [--skip-yz] [--new-only]
+
+Measured on the shared 2-core machine (one run each, load average 4-7: wall ratios within a run only):
+
+      case      grid  old steps  new steps  steps old/new  wall old/new
+    circ y-z     64x64     24384        901          27.1          34.9   (box y-z 64x64: 879 steps)
+    circ x-z    128x56      2958       2670           1.11          1.06   (box x-z 128x56: 2641 steps)
+    circ 3-D  32x24x24       308        100           3.08          3.03   (new: the 10 ms max_dt_s cap)
+
+Volume error 3.7e-14 (y-z, 4 s; 9e-14 3-D), fractions within [0, 1] to 2e-16 in every case. Before, the step was set
+by the advection Courant bound max|u| * max(a_f / theta) = 39.9 max|u| (y-z 64x64; 6.2 on 32x24x24, 1.49 on
+x-z 128x56); the gravity-wave term alone allows 28 ms and the viscous term is 5e-5 of the advective one.
 """
 
 from __future__ import annotations
