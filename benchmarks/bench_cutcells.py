@@ -1,4 +1,4 @@
-"""Steps and wall time of the ``vof`` backend in curved tanks with and without small-cell merging: prints, asserts nothing.
+"""Steps and wall time of the ``vof`` backend in curved tanks, with and without small-cell merging (prints only).
 
 "old" is the bound of before :mod:`tanksim_vof.merging` (the largest speed times the largest a_f / theta of
 the grid, no merging), switched back on the same backend object; "new" is the default (merged small cells,
@@ -70,8 +70,10 @@ def main(argv=None):
     if args.skip_yz:
         cases = []
     if args.more:
-        cases += [("circ x-z", CIRCULAR, "128x56", 4.0, None, False), ("circ 3-D", CIRCULAR, "32x24x24", 1.0, None, True)]
-    print(f"{'case':>9} {'grid':>9} {'mode':>4} {'steps':>6} {'wall s':>8} {'max vol err':>11} {'f min':>9} {'f max':>12}")
+        cases += [("circ x-z", CIRCULAR, "128x56", 4.0, None, False),
+                  ("circ 3-D", CIRCULAR, "32x24x24", 1.0, None, True)]
+    print(f"{'case':>9} {'grid':>9} {'mode':>4} {'steps':>6} {'wall s':>8} {'max vol err':>11} {'f min':>9} "
+          f"{'f max':>12}")
     for name, tank, grid, t_end, plane, lateral in cases:
         modes = ("new",) if (args.new_only or tank is BOX) else ("old", "new")
         res = {m: [] for m in modes}

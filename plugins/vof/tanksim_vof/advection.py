@@ -198,7 +198,7 @@ class VofAdvection:
         indicator of the step.
         """
         _indicator(f, self.cc)
-        if self.merging is not None:  # one indicator per merged group of small cells (merging.py)
+        if self.merging is not None:  # a merged small cell takes its group's largest cell's indicator (merging.py)
             self.merging.group_indicator(f, self.cc)
         vel = (u, v, w)
         axes = (0, 1, 2) if self.parity == 0 else (2, 1, 0)

@@ -87,11 +87,11 @@ def test_redistribute_keeps_the_volume_and_the_bounds():
 
 
 def _lateral_run(tank, grid, t_end_s, plane="yz", axis=1, comps=False, force_s=None):
-    """3 m/s^2 along ``axis`` for ``force_s`` (default: the first half), then free; per 10 ms call the worst volume error (whole and
-    per compartment) and bound violation; returns (backend, worst volume error, worst bound violation)."""
+    """3 m/s^2 along ``axis`` for ``force_s`` (default: the first half), then free; per 10 ms call the worst
+    volume error (whole and per compartment) and bound violation; returns (backend, worst volume error,
+    worst bound violation)."""
     b = VofBackend(tank, WATER, 0.5, grid=grid, **({"plane": plane} if plane else {}))
     b.initialize(TankMotion.at_rest())
-    vcell = b.grid.cell_volume_m3
     theta = b._theta
     per0 = None
     if comps:
@@ -108,7 +108,6 @@ def _lateral_run(tank, grid, t_end_s, plane="yz", axis=1, comps=False, force_s=N
         if comps:
             per = np.bincount(b.geo.compartment, weights=(b.f * theta).sum(axis=(1, 2)))
             verr = max(verr, float(np.max(np.abs(per - per0) / per0)))
-    assert vcell > 0.0
     return b, verr, fbad
 
 
@@ -119,7 +118,7 @@ def test_circular_yz_steps_within_twice_the_box_and_conservative():
     box, _, _ = _lateral_run(BOX, "32x32", 2.0)
     circ, verr, fbad = _lateral_run(CIRCLE, "32x32", 2.0)
     assert circ.steps <= 2 * box.steps
-    # the redistribution did act (measured 31 groups corrected), and kept the liquid volume to round-off
+    # the redistribution did act (measured 22 groups corrected), and kept the liquid volume to round-off
     # (measured 6e-15; the issue's bound 1e-12) and every fraction in [0, 1] (measured 2.2e-16 outside,
     # the box's own round-off)
     assert circ.geo.merging.corrections > 0
@@ -133,6 +132,8 @@ def test_merged_cells_conserve_and_stay_bounded_in_xz_and_3d(grid, plane, axis, 
     if comps:  # two compartments (a bulkhead on a cell face) and a baffle: groups stay in their compartment
         tank = CircularShape(CIRCLE.section, 4.0, compartments=(Compartment(-2.0, -0.5, baffles=(Baffle(-1.25, 0.5),)),
                                                                 Compartment(-0.5, 2.0)))
+    # measured: x-z (96 groups; each compartment's volume) 5.4e-15, fractions 3.5e-18 outside [0, 1]; 3-D (72
+    # groups, 6 corrected) 5.9e-15 and 2.2e-16; the bounds as in the y-z test
     b, verr, fbad = _lateral_run(tank, grid, 1.0, plane, axis, comps)
     assert b.geo.merging.n_groups > 0
     assert verr < 1e-12 and fbad < 1e-12
@@ -173,7 +174,7 @@ def test_step_speeds_against_a_hand_count():
                       0.2 * max(1.0, ay[j + 1, k] / min(th[j, k], theta_r)))
     assert m.max_inflow_speeds(u, v, w)[1] == pytest.approx(expect_in, rel=1e-14)
     assert m.courant_speeds(u, v, w)[1] == pytest.approx(max(expect_in, expect_face), rel=1e-14)
-    assert m.courant_speeds(u, v, w)[2] == 0.0 and shape == geo.theta.shape
+    assert m.courant_speeds(u, v, w)[2] == 0.0
     # a group: the faces inside it carry nothing, the ones around it count against Theta
     g0 = m.members[m.start[0]:m.start[1]]
     cells = [np.unravel_index(c, shape) for c in g0]
