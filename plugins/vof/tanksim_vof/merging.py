@@ -79,7 +79,12 @@ class CellMerging:
                 ra, rb = _find(parent, int(c)), _find(parent, best)
                 if ra != rb:
                     parent[max(ra, rb)] = min(ra, rb)
-        roots = np.array([_find(parent, i) for i in range(n)])
+        roots = parent
+        while True:  # pointer jumping to every cell's root (parents always have the smaller index)
+            nxt = roots[roots]
+            if np.array_equal(nxt, roots):
+                break
+            roots = nxt
         counts = np.bincount(roots, minlength=n)
         grouped = np.flatnonzero(counts[roots] > 1)
         order = np.argsort(roots[grouped], kind="stable")
