@@ -27,7 +27,8 @@ of index-space width a |c| / theta_donor; the sweep updates the open volumes,
 
 so with the projected velocity's discrete divergence div(a u) = 0 the liquid volume
 sum theta f V is conserved to round-off, and no liquid enters a solid cell (all its
-apertures are 0).
+apertures are 0). Small cut cells are merged with a neighbour (:mod:`tanksim_vof.merging`: their
+indicator, and after each sweep their groups' fractions brought back into [0, 1], exactly).
 """
 
 from __future__ import annotations
@@ -179,6 +180,7 @@ class VofAdvection:
         # a 2-D grid's flat axis (one cell, no flow along it): its sweep is skipped
         self.flat = tuple(n == 1 and dim == 2 for n in shape)
         self.geometry = geometry  # a CutCellGeometry, or None for the box
+        self.merging = getattr(geometry, "merging", None)
         self.m = np.zeros((nx, ny, nz, 3))
         self.alpha = np.zeros((nx, ny, nz))
         self.cc = np.zeros((nx, ny, nz))
@@ -196,6 +198,8 @@ class VofAdvection:
         indicator of the step.
         """
         indicator(f, self.cc)
+        if self.merging is not None:  # a merged small cell takes its group's largest cell's indicator (merging.py)
+            self.merging.group_indicator(f, self.cc)
         vel = (u, v, w)
         axes = (0, 1, 2) if self.parity == 0 else (2, 1, 0)
         self.parity ^= 1
@@ -209,6 +213,8 @@ class VofAdvection:
             else:
                 sweep_cut(f, self.cc, cour, ax, self.m, self.alpha, self.flux[ax], self.geometry.apertures[ax],
                            self.geometry.theta)
+                if self.merging is not None:  # small cells: their groups back into [0, 1] (merging.py)
+                    self.merging.redistribute(f)
             yield ax, cour, self.flux[ax]
 
     def advect(self, f, u, v, w, dt_s, spacing):

@@ -61,6 +61,7 @@ from .plic import level_fractions
 from .pressure import ExactProjection, SplitProjection, effective_pressure
 from .surface import surface_mesh
 from .cutcells import bulkhead_aligned_cells, cut_courant_factors, width_inertia_kgm2
+from .merging import kernel_args as merging_kernel_args
 from .step_kernels import advect_transport, predict_all, properties, scan_fields
 from .walls import WALL_MODELS
 
@@ -243,6 +244,9 @@ class VofBackend(FluidBackend):
         self._visc_rate = 2.0 * nu_max * float(np.sum(1.0 / self.h ** 2))  # V of the step formula [1/s]
         # per axis the largest a_f / theta of an open face's cells: the VOF's Courant bound in cut cells
         self._cut_courant = np.ones(3) if self.geo is None else cut_courant_factors(self.geo)
+        # cut cells: per face max(1, a_f / min(Theta_L, Theta_R)), small cells counted with their merged group's
+        # open volume Theta (merging.py); the bound then takes each face's own speed (None: the box's, as above)
+        self._face_courant = None if self.geo is None else self.geo.merging.face_factors
         self._theta = np.ones(g.shape) if self.geo is None else self.geo.theta
         self._acour = None if self.geo is None else tuple(np.zeros_like(a) for a in self.geo.apertures)
         self._closed_mq = None if self.geo is None else tuple(np.zeros_like(a) for a in self.geo.apertures)
@@ -260,6 +264,8 @@ class VofBackend(FluidBackend):
         self._sweep_axes = np.array([not flat for flat in self.vof.flat])
         none = np.zeros((1, 1, 1))
         self._cut_args = (self._theta,) + (self.geo.apertures + self._acour if self.geo is not None else (none,) * 6)
+        self._merge_args = merging_kernel_args(None if self.geo is None else self.geo.merging)
+        self._merge_counts = np.zeros(3)
 
     def _properties(self):
         properties(self.f, self.rho_liq, self.rho_air, self.mu_liq, self.mu_air, self.rho, self.mu)
@@ -352,10 +358,16 @@ class VofBackend(FluidBackend):
         return G, al, om
 
     def _stable_dt(self, G, al, om):
+        """The adaptive step [s] (module docstring). Cut cells: the Courant speeds are each face's |u| times
+        max(1, a_f / min(Theta_L, Theta_R)), small cells counted with their merged group's open volume, and the
+        cut cells' inflow through both faces along an axis (:meth:`tanksim_vof.merging.CellMerging.courant_speeds`)."""
         h = self.h
         # max |q| without the temporary of np.abs(q)
-        umax = tuple(max(float(q.max()), -float(q.min())) * kf for q, kf in zip((self.u, self.v, self.w),
-                                                                                 self._cut_courant))
+        if self._face_courant is None:
+            umax = tuple(max(float(q.max()), -float(q.min())) * kf for q, kf in zip((self.u, self.v, self.w),
+                                                                                     self._cut_courant))
+        else:  # cut cells: each face's |u| a_f / min(Theta_L, Theta_R) (merged groups' Theta), two-sided inflow
+            umax = self.geo.merging.courant_speeds(self.u, self.v, self.w)
         C = sum(um / hh for um, hh in zip(umax, h))
         V = self._visc_rate
         rmax = 0.5 * float(np.linalg.norm(self.ext))
@@ -386,8 +398,16 @@ class VofBackend(FluidBackend):
             vof.parity ^= 1
             advect_transport(self.f, self.u, self.v, self.w, self.us, self.vs, self.ws, *self.mq, *self.bnd, vof.cc,
                              vof.m, vof.alpha, *vof.cour, *vof.flux, self.h, dt, self.rho_liq, self.rho_air, parity,
-                             self._sweep_axes, self._solve, self.geo is not None, *self._cut_args)
+                             self._sweep_axes, self._solve, self.geo is not None, *self._cut_args, *self._merge_args,
+                             self._merge_counts)
             if self.geo is not None:  # what reached the closed faces: the walls' share of the momentum (loads)
+                mc = self._merge_counts
+                if mc[0]:
+                    mg = self.geo.merging
+                    mg.corrections += int(mc[0])
+                    mg.spills += int(mc[1])
+                    mg.spilled_volume += float(mc[2])
+                    mc[:] = 0.0
                 for a in self.comps:
                     np.copyto(self._closed_mq[a], self.mq[a])
         else:

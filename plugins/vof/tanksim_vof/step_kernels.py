@@ -25,6 +25,7 @@ import math
 from numba import njit
 
 from .advection import indicator, sweep, sweep_cut
+from .merging import anchor_indicator, redistribute
 from .momentum import face_momentum, face_momentum_cut, face_velocity_cut, transport_sweep
 
 
@@ -260,7 +261,8 @@ def properties(f, rho_l, rho_a, mu_l, mu_a, rho, mu):
 
 @njit(cache=True)
 def advect_transport(f, u, v, w, us, vs, ws, mqu, mqv, mqw, bu, bv, bw, cc, m, alpha, cu, cv, cw, fu, fv, fw,
-                     h, dt, rho_l, rho_a, parity, swept, solve, cut, theta, au, av, aw, acu, acv, acw):
+                     h, dt, rho_l, rho_a, parity, swept, solve, cut, theta, au, av, aw, acu, acv, acw,
+                     small, anchor, theta_flat, members, start, ring, ring_start, merge_counts):
     """The ``vof`` and consistent momentum phases of a step in one call (the backend's per-sweep loop).
 
     f is advected in place by the split sweeps (:mod:`tanksim_vof.advection`; order x-y-z if
@@ -269,8 +271,14 @@ def advect_transport(f, u, v, w, us, vs, ws, mqu, mqv, mqw, bu, bv, bw, cc, m, a
     (:func:`tanksim_vof.momentum.transport_sweep`), us, vs, ws receiving the transported velocity.
     cu, cv, cw and fu, fv, fw receive the Courant numbers and fluxes; ``cut``: cut cells with open
     fractions ``theta`` and apertures au, av, aw (acu, acv, acw receive a C), else those are unused.
+    Merged small cut cells (:class:`tanksim_vof.merging.CellMerging`'s arrays ``small``, ``anchor``,
+    ``theta_flat``, ``members``, ``start``, ``ring``, ``ring_start``; empty: none) take their group's
+    indicator, and every cut sweep is followed by the groups' redistribution; ``merge_counts`` (3) accumulates
+    its groups corrected, groups spilled and volume spilled.
     """
     indicator(f, cc)
+    if len(small):
+        anchor_indicator(cc.reshape(-1), small, anchor)
     if solve[0]:
         if cut:
             face_momentum_cut(0, u, f, theta, rho_l, rho_a, mqu)
@@ -300,6 +308,11 @@ def advect_transport(f, u, v, w, us, vs, ws, mqu, mqv, mqw, bu, bv, bw, cc, m, a
         if cut:
             ap = _pick(d, au, av, aw)
             sweep_cut(f, cc, cour, d, m, alpha, flux, ap, theta)
+            if len(start) > 1:   # small cells: their groups back into [0, 1] (merging.py)
+                fixed, spilled, vol = redistribute(f.reshape(-1), theta_flat, members, start, ring, ring_start)
+                merge_counts[0] += fixed
+                merge_counts[1] += spilled
+                merge_counts[2] += vol
             ac = _pick(d, acu, acv, acw)
             ac[...] = cour * ap   # the momentum moves with the open part of each face's Courant number
         else:

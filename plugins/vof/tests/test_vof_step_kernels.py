@@ -15,6 +15,7 @@ import pytest
 from tanksim.fluid.contract import LIQUID_PRESETS, TankMotion
 from tanksim_vof import VofBackend
 from tanksim_vof.advection import VofAdvection
+from tanksim_vof.merging import kernel_args as merging_kernel_args
 from tanksim_vof.momentum import (face_momentum, face_momentum_cut, face_velocity_cut, predict_component,
                                   transport_sweep)
 from tanksim_vof.step_kernels import advect_transport, predict_all, scan_fields
@@ -105,7 +106,7 @@ def test_advect_transport_equals_the_per_sweep_loop(plane, cut):
     cut_args = (theta,) + (aps + tuple(np.zeros_like(q) for q in vel) if cut else (none,) * 6)
     advect_transport(new_f, u, v, w, *new_q, *new_m, *new_b, work.cc, work.m, work.alpha, *work.cour, *work.flux, h,
                      dt, rl, ra, 0, np.array([a in comps for a in range(3)]), np.array([a in comps for a in range(3)]),
-                     cut, *cut_args)
+                     cut, *cut_args, *merging_kernel_args(None), np.zeros(3))
     assert np.array_equal(new_f, ref_f)
     assert not np.array_equal(new_f, f)
     for a in comps:
