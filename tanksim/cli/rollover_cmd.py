@@ -8,16 +8,20 @@ def add_parser(sub):
     p = sub.add_parser("rollover", help="the tanker stability study: rollover thresholds by shape, fill and liquid",
                        description="Tilt-table and ramp-steer rollover thresholds of the paper's tractor-semitrailer "
                                    "and of tanker-5axle with box, circular, elliptic and modified-oval tanks of equal "
-                                   "volume, for rigid cargo, the quasi-static load shift and sloshing liquid; writes "
+                                   "volume, for rigid cargo, the quasi-static load shift and sloshing liquid, and tanker-5axle braking with "
+                                   "an open tank, compartments and baffles (vof); writes "
                                    "REPORT.md, figures, data and every run into one folder.")
     p.add_argument("--out", metavar="DIR", default="rollover-report", help="output folder (default ./rollover-report)")
     p.add_argument("--backends", metavar="A,B,...", default="rigid,quasi-static,pendulum",
                    help="liquid models to compare (default rigid,quasi-static,pendulum; rigid is always run)")
     p.add_argument("--quick", action="store_true", help="reduced form: a few cases (the CI run)")
+    p.add_argument("--no-record", action="store_true", help="no 3-D recordings")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=0, metavar="N",
                        help="run the cases on N local Dask worker processes (default 0: one after the other)")
-    where.add_argument("--scheduler", metavar="ADDRESS", help="run the cases on an existing Dask cluster")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="run the cases on an existing Dask cluster (recordings are written by the workers: use "
+                            "a shared folder or --no-record)")
     p.add_argument("--debug", action="store_true", help="show tracebacks")
     p.set_defaults(func=run)
 
@@ -28,6 +32,6 @@ def run(args) -> int:
 
     check_writable_dir(args.out, "--out")
     report = run_rollover(args.out, backends=args.backends.split(","), quick=args.quick, workers=args.workers,
-                          scheduler=args.scheduler)
+                          scheduler=args.scheduler, record=not args.no_record)
     print(f"report: {report}")
     return 0

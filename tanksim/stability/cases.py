@@ -68,7 +68,8 @@ def tank_overrides(params, shape: str) -> dict:
 @dataclass(frozen=True)
 class StabilityCase:
     """One run: ``vehicle``, tank ``shape``, ``fill_ratio``, ``backend`` (and its ``options``),
-    ``manoeuvre`` ("tilt-table" or "ramp-steer"); ``density_kgpm3``: the liquid's density if not the
+    ``manoeuvre`` ("tilt-table", "ramp-steer", "lane-change", "double-lane-change", "brake-in-turn" or
+    "brake": a straight stop, :mod:`.braking`); ``density_kgpm3``: the liquid's density if not the
     vehicle's liquid's (the constant-payload comparison)."""
 
     vehicle: str
@@ -81,6 +82,8 @@ class StabilityCase:
     amplitude_g: float = LANE_AMPLITUDE_G      # lane-change: the lateral acceleration's amplitude [g]
     speed_mps: float | None = None              # lane changes: the speed [m/s] (None: LANE_SPEED_MPS)
     abs_brakes: bool = False                    # brake-in-turn: through the ABS controller
+    tank_layout: str = "open"                   # brake: "open", "compartments" or "baffles" (stability.braking)
+    brake_Nm: float = 0.0                       # brake: the brake moment per wheel [N m]
 
     @property
     def _manoeuvre_tag(self) -> str:
@@ -90,6 +93,8 @@ class StabilityCase:
             return f"-{self.speed():.1f}mps"
         if self.manoeuvre == "brake-in-turn":
             return "-abs" if self.abs_brakes else ""
+        if self.manoeuvre == "brake":
+            return f"-{self.tank_layout}-{self.brake_Nm:.0f}Nm"
         return ""
 
     def speed(self) -> float:
@@ -111,7 +116,8 @@ class StabilityCase:
         rho = "" if self.density_kgpm3 is None else f", {self.density_kgpm3:.0f} kg/m^3"
         extra = {"lane-change": f" {self.amplitude_g:.2f} g at {3.6 * self.speed():.0f} km/h",
                  "double-lane-change": f" at {3.6 * self.speed():.0f} km/h",
-                 "brake-in-turn": " with ABS" if self.abs_brakes else ""}.get(self.manoeuvre, "")
+                 "brake-in-turn": " with ABS" if self.abs_brakes else "",
+                 "brake": f" {self.brake_Nm:.0f} N m, tank: {self.tank_layout}"}.get(self.manoeuvre, "")
         return (f"{self.manoeuvre}{extra}, {self.vehicle}, {self.shape}, fill {self.fill_ratio:.2f}{rho}, "
                 f"{self.backend}")
 
@@ -127,7 +133,11 @@ class StabilityCase:
         from ..sim.simulation import SimulationConfig
 
         box = VehicleParams.load(vehicle=self.vehicle)
-        params = box.replace(tank=tank_overrides(box, self.shape))
+        tank = tank_overrides(box, self.shape)
+        if self.manoeuvre == "brake":
+            from .braking import layout_overrides
+            tank.update(layout_overrides(box, self.tank_layout))
+        params = box.replace(tank=tank)
         cfg = SimulationConfig(vehicle=self.vehicle, params=params, backend=self.backend,
                                backend_options=dict(self.options), fill_ratio=self.fill_ratio, liquid=self.liquid(),
                                dt_s=dt_s, speed_mps=self.speed(), record_interval_s=0.02)
@@ -137,6 +147,9 @@ class StabilityCase:
             return configure(cfg, "ramp-steer", steer_rate_deg_s=STEER_RATE_DEG_S)
         if self.manoeuvre == "lane-change":
             return configure(cfg, "lane-change", lane_frequency_hz=LANE_FREQUENCY_HZ, lane_amplitude_g=self.amplitude_g)
+        if self.manoeuvre == "brake":
+            from .braking import braking_config
+            return braking_config(cfg, self.brake_Nm)
         if self.manoeuvre == "brake-in-turn":
             from ..sim.manoeuvres import brake_in_turn
             radius = self.speed() ** 2 / (TURN_LATERAL_G * STANDARD_GRAVITY_MPS2)

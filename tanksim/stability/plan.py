@@ -13,6 +13,9 @@ dlc       tanker-5axle's double lane change (ISO 3888-1 path, path-following dri
           the highest speed without rollover, per shape at 1/2 fill and for the box at every fill
 turn      tanker-5axle braking in a turn: a steady 0.2 g turn at 20 m/s, then 20 kN m per wheel, with and
           without ABS, per shape at 1/2 fill
+braking   tanker-5axle braking from 20 m/s at 1/2 fill (vof, x-z plane): one open tank, three compartments,
+          baffles in the open tank (:mod:`.braking`), with rolling wheels (and, full study, friction-limited),
+          beside the rigid cargo's stop
 """
 
 from __future__ import annotations
@@ -36,12 +39,12 @@ QUICK = {"vehicles": ("semitrailer",), "shapes": ("box", "circular"), "fills": (
          "payload_vehicles": (), "payload_shapes": (), "ramp_shapes": ("box",), "lane_shapes": ("box",),
          "lane_fills": (0.5,),
          "severities": (0.3, 0.6), "dlc_speeds": (60, 80), "dlc_fill_shapes": (), "turn_shapes": ("box",),
-         "turn_rigid_only": True}
+         "turn_rigid_only": True, "brake_moments": ("rolling",)}
 FULL = {"vehicles": VEHICLES, "shapes": SHAPES, "fills": FILLS, "payload_vehicles": ("tanker-5axle",),
         "payload_shapes": ("box", "circular"),
         "ramp_shapes": SHAPES, "lane_shapes": SHAPES, "lane_fills": FILLS, "severities": SEVERITIES_G,
         "dlc_speeds": DLC_SPEEDS_KMH, "dlc_fill_shapes": ("box",), "turn_shapes": SHAPES,
-        "turn_rigid_only": False}
+        "turn_rigid_only": False, "brake_moments": ("rolling", "limited")}
 
 
 LATERAL = frozenset({"sway", "roll"})
@@ -49,10 +52,12 @@ LATERAL = frozenset({"sway", "roll"})
 
 
 def build_plan(backends=DEFAULT_BACKENDS, quick: bool = False, supports=None,
-               options_for=None) -> dict[str, list[StabilityCase]]:
+               options_for=None, braking_backend: str | None = None) -> dict[str, list[StabilityCase]]:
     """study id -> its cases. ``supports(backend, shape, fill)``: whether a backend takes that tank and
     fill (None: all do); cases it does not take are left out. ``options_for(backend, motions)``: the
-    backend's options for a run exciting ``motions`` (a backend's ``options_for_motions``; None: none)."""
+    backend's options for a run exciting ``motions`` (a backend's ``options_for_motions``; None: none).
+    ``braking_backend``: the flow backend of the compartments-and-baffles study (its own, whatever
+    ``backends`` says; None: that study is left out)."""
     table = QUICK if quick else FULL
     ok = supports or (lambda b, s, f: True)
     backends = tuple(dict.fromkeys(backends))
@@ -88,7 +93,23 @@ def build_plan(backends=DEFAULT_BACKENDS, quick: bool = False, supports=None,
     turn = [case(v, s, 0.5, b, manoeuvre="brake-in-turn", abs_brakes=a) for s in table["turn_shapes"]
             for b in turn_backends if ok(b, s, 0.5) for a in (False, True)]
     return {"srt": srt, "payload": payload, "ramp": ramp, "lane": lane, "severity": severity, "dlc": dlc,
-            "turn": turn}
+            "turn": turn, "braking": _braking_cases(table, quick, braking_backend)}
+
+
+def _braking_cases(table: dict, quick: bool, backend: str | None) -> list[StabilityCase]:
+    """The compartments-and-baffles study: ``backend`` on each tank layout at each brake moment, and the
+    rigid cargo's stop at it (the frozen liquid's force)."""
+    from . import braking as B
+    if backend is None:
+        return []
+    grid = (("grid", B.QUICK_GRID if quick else B.FULL_GRID),)
+    moments = {"rolling": B.BRAKE_ROLLING_NM, "limited": B.BRAKE_LIMITED_NM}
+    out = []
+    for m in table["brake_moments"]:
+        out += [StabilityCase(LANE_VEHICLE, "box", 0.5, backend, manoeuvre="brake", options=grid, tank_layout=lay,
+                              brake_Nm=moments[m]) for lay in B.TANK_LAYOUTS]
+        out.append(StabilityCase(LANE_VEHICLE, "box", 0.5, "rigid", manoeuvre="brake", brake_Nm=moments[m]))
+    return out
 
 
 def _liquid_density(vehicle: str) -> float:

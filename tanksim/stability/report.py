@@ -20,6 +20,7 @@ from . import analysis as A  # noqa: E402
 from ..fluid.contract import LIQUID_PRESETS  # noqa: E402
 from .cases import SHAPES, STEER_RATE_DEG_S, TILT_RATE_DEG_S, VEHICLE_LIQUIDS  # noqa: E402
 from .plan import PAYLOAD_FILL, VEHICLES  # noqa: E402
+from .report_braking import section as braking_section  # noqa: E402
 from .report_lanes import ladder_section, lane_section, section_number, turn_section  # noqa: E402
 
 NRC_MIN_SRT_G = 0.40
@@ -168,10 +169,22 @@ def _ramp_section(lines, curves, backends) -> None:
     b("")
 
 
+def _recordings_section(lines, recordings: dict, note: str, plan: dict) -> None:
+    labels = {c.key: c.label for cs in plan.values() for c in cs}
+    lines.append("## Recordings\n")
+    if recordings:
+        lines.append("Open with `rerun FILE.rrd` (the moving vehicle, wheels, tank and liquid):\n")
+        lines += [f"- [`{rel}`]({rel}): {labels.get(k, k)}" for k, rel in recordings.items()]
+    else:
+        lines.append(note or "none")
+    lines.append("")
+
+
 def write_report(out: Path, metrics: dict, plan: dict, backends, failures: dict, wall_s: float,
-                 series: dict | None = None) -> Path:
+                 series: dict | None = None, recordings: dict | None = None, recording_note: str = "") -> Path:
     """REPORT.md (and its figures) for the runs in ``metrics`` (``series``: key -> series of the runs the
-    figures draw over time); returns its path."""
+    figures draw over time; ``recordings``: key -> a run's .rrd path relative to ``out``, else
+    ``recording_note`` says why there are none); returns its path."""
     cases = [c for cs in plan.values() for c in cs]
     curves = A.srt_curves(metrics, cases)
     figures = write_figures(out, curves, backends)
@@ -183,8 +196,11 @@ def write_report(out: Path, metrics: dict, plan: dict, backends, failures: dict,
     _payload_section(lines, curves, backends, figures)
     _ramp_section(lines, curves, backends)
     lane_section(lines, metrics, plan, backends, series or {}, out)
-    ladder_section(lines, metrics, plan, backends)
+    ladder_section(lines, metrics, plan, backends, series or {}, out)
     turn_section(lines, metrics, plan, backends, failures)
+    if "braking" in plan:
+        braking_section(lines, metrics, plan, series or {}, out)
+    _recordings_section(lines, recordings or {}, recording_note, plan)
     if failures:
         lines.append(f"{len(failures)} run(s) did not finish: "
                      + "; ".join(f"`{k}`: {v}" for k, v in list(failures.items())[:5]) + "\n")

@@ -14,6 +14,7 @@ import numpy as np  # noqa: E402
 from . import analysis as A  # noqa: E402
 from .cases import LANE_AMPLITUDE_G, LANE_FREQUENCY_HZ, LANE_SPEED_MPS, SHAPES  # noqa: E402
 from .plan import LANE_VEHICLE  # noqa: E402
+from .report_paths import TRACE_COLUMNS, dlc_figure, draw_traces, finish_top, off_tracking_text  # noqa: E402
 
 
 def section_number(lines) -> int:
@@ -21,27 +22,27 @@ def section_number(lines) -> int:
     return 1 + sum(1 for line in lines if line.startswith("## "))
 
 
-def lane_figure(out, series: dict, cases) -> str | None:
-    """The default lane change at 1/2 fill in the box seen from above (the tractor's path) and the units'
-    load transfer ratios over time, one line per backend; returns the figure's relative path."""
+def lane_figure(out, series: dict, cases) -> tuple[str | None, list]:
+    """The default lane change at 1/2 fill in the box seen from above (the tractor's path and the trailer's
+    last axle) and the units' load transfer ratios over time, one line per backend; returns (the figure's
+    relative path or None, [(case, the last axle's off-tracking [m])])."""
     shown = [c for c in cases if c.key in series and c.shape == "box" and c.fill_ratio == 0.5]
     if not shown:
-        return None
+        return None, []
     fig, (top, ltr) = plt.subplots(1, 2, figsize=(12, 4.2))
-    rows = []
+    rows, offs = [], []
     for k, c in enumerate(shown):
         s = series[c.key]
         t, x, y = (np.asarray(s[n], float) for n in ("t_s", "x_m", "y_m"))
-        top.plot(x, y, color=f"C{k}", label=c.backend)
+        axle, off = draw_traces(top, s, LANE_VEHICLE, f"C{k}", c.backend)
+        offs.append((c, off))
         for unit, ls in (("tractor", ":"), ("trailer", "-")):
             name = f"ltr_{unit}"
             if name in s:
                 ltr.plot(t, np.asarray(s[name], float), ls, color=f"C{k}", label=f"{unit}, {c.backend}")
         rows += [[c.backend, ti, xi, yi, s["ltr_trailer"][i] if "ltr_trailer" in s else ""]
-                 for i, (ti, xi, yi) in enumerate(zip(t, x, y))]
-    top.set_xlabel("x [m]")
-    top.set_ylabel("y [m] (tractor)")
-    top.set_title("path from above", fontsize=10)
+                 + ([axle[0][i], axle[1][i]] if axle else ["", ""]) for i, (ti, xi, yi) in enumerate(zip(t, x, y))]
+    finish_top(top)
     ltr.set_xlabel("t [s]")
     ltr.set_ylabel("load transfer ratio [-]")
     ltr.axhline(1.0, color="0.4", lw=0.8, ls="--")
@@ -55,9 +56,9 @@ def lane_figure(out, series: dict, cases) -> str | None:
     plt.close(fig)
     with open(out / "data" / "lane_change.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["backend", "t_s", "x_m", "y_m", "ltr_trailer"])
+        w.writerow(["backend", "t_s", "x_m", "y_m", "ltr_trailer"] + TRACE_COLUMNS)
         w.writerows(rows)
-    return "figures/lane_change.png"
+    return "figures/lane_change.png", offs
 
 
 def lane_section(lines, metrics: dict, plan: dict, backends, series: dict, out) -> None:
@@ -67,9 +68,9 @@ def lane_section(lines, metrics: dict, plan: dict, backends, series: dict, out) 
         return
     b(f"## {section_number(lines)}. Single lane change ({LANE_VEHICLE}, SAE J2179 / ISO 14791: "
       f"{3.6 * LANE_SPEED_MPS:.0f} km/h, {LANE_FREQUENCY_HZ:g} Hz, {LANE_AMPLITUDE_G:g} g)\n")
-    fig = lane_figure(out, series, plan["lane"])
+    fig, offs = lane_figure(out, series, plan["lane"])
     if fig:
-        b(f"![lane change]({fig})\n\nData: `data/lane_change.csv`.\n")
+        b(f"![lane change]({fig})\n\nData: `data/lane_change.csv`. " + off_tracking_text(offs) + "\n")
     fills = sorted({f for rows in table.values() for f, *_ in rows})
     b("Peak load transfer ratio (rearward amplification) by fill; the path-following driver follows the "
       "lateral-acceleration sine's path:\n")
@@ -102,7 +103,7 @@ def lane_section(lines, metrics: dict, plan: dict, backends, series: dict, out) 
     b("")
 
 
-def ladder_section(lines, metrics: dict, plan: dict, backends) -> None:
+def ladder_section(lines, metrics: dict, plan: dict, backends, series: dict | None = None, out=None) -> None:
     b = lines.append
     sev = A.threshold_of(metrics, plan.get("severity", []), lambda c: c.amplitude_g)
     dlc = A.threshold_of(metrics, plan.get("dlc", []), lambda c: 3.6 * c.speed())
@@ -116,6 +117,9 @@ def ladder_section(lines, metrics: dict, plan: dict, backends) -> None:
         b(_compare_text(sev, "g", "amplitude") + "\n")
     if dlc:
         b(f"## {section_number(lines)}. Double lane change: the highest speed without rollover ({LANE_VEHICLE})\n")
+        fig, offs = dlc_figure(out, series, plan["dlc"], metrics) if out is not None and series else (None, [])
+        if fig:
+            b(f"![double lane change]({fig})\n\nData: `data/double_lane_change.csv`. " + off_tracking_text(offs) + "\n")
         b("| shape | fill | backend | highest speed without rollover [km/h] | lowest with rollover [km/h] |")
         b("| --- | ---: | --- | ---: | ---: |")
         for (shape, f, be), (safe, first) in sorted(dlc.items()):

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from ..errors import InputError, UnknownBackendError
 from ..sweep.table import scalar_metrics
+from .braking import braking_metrics, trailer_axle_names
 from .plan import DEFAULT_BACKENDS, build_plan, unique_cases
 from .report import write_report
 
@@ -35,9 +36,32 @@ def _capabilities(pm):
     return ok, options_for
 
 
+RECORDING_RATE_HZ = 25.0
+"""Frames per simulated second of the study's recordings (the paper's)."""
+BRAKING_BACKEND = "vof"
+"""The flow backend of the compartments-and-baffles study (run if installed, whatever ``--backends`` says)."""
+
+
+def record_keys(plan: dict, backends) -> list[str]:
+    """Runs worth a 3-D recording: the single lane change at 1/2 fill in the box and the paper vehicle's
+    tilt table at 1/2 fill in the box, each with the first backend whose liquid moves (else rigid cargo),
+    and the compartments-and-baffles study's open tank at its first brake moment."""
+    moving = [b for b in backends if b not in ("rigid", "quasi-static")]
+    liquid = moving[0] if moving else "rigid"
+    out = []
+    for study, pick in (("lane", lambda c: c.shape == "box" and c.fill_ratio == 0.5),
+                        ("srt", lambda c: c.vehicle == "semitrailer" and c.shape == "box" and c.fill_ratio == 0.5),
+                        ("braking", lambda c: c.tank_layout == "open" and c.backend != "rigid")):
+        cases = [c for c in plan.get(study, []) if pick(c)]
+        if cases:
+            out.append(next((c for c in cases if c.backend == liquid), cases[0]).key)
+    return list(dict.fromkeys(out))
+
+
 def run_rollover(out_dir, backends=DEFAULT_BACKENDS, quick: bool = False, workers: int | None = None,
-                 scheduler: str | None = None, log=None, client=None) -> Path:
-    """Run the study for ``backends`` into ``out_dir``; returns REPORT.md's path."""
+                 scheduler: str | None = None, log=None, client=None, record: bool = True) -> Path:
+    """Run the study for ``backends`` into ``out_dir``; returns REPORT.md's path. ``record``: write the
+    :func:`record_keys` runs' 3-D recordings into ``recordings/`` (needs a recorder plugin)."""
     from ..plugins import backend_registry, get_plugin_manager
     from ..sweep.executor import Job, dask_client, execute
 
@@ -56,16 +80,22 @@ def run_rollover(out_dir, backends=DEFAULT_BACKENDS, quick: bool = False, worker
     if "rigid" not in backends:
         backends = ("rigid",) + backends          # every finding is against rigid cargo
     supports, options_for = _capabilities(pm)
-    plan = build_plan(backends, quick=quick, supports=supports, options_for=options_for)
+    plan = build_plan(backends, quick=quick, supports=supports, options_for=options_for,
+                      braking_backend=BRAKING_BACKEND if BRAKING_BACKEND in known else None)
     cases = unique_cases(plan)
-    jobs = [Job(k, c.config(DT_S)) for k, c in cases.items()]
+    recordings, note = _recordings(plan, backends, pm, record)
+    jobs = [Job(k, c.config(DT_S), rrd_path=str(out / recordings[k]) if k in recordings else None,
+                rrd_rate_hz=RECORDING_RATE_HZ) for k, c in cases.items()]
     out.mkdir(parents=True, exist_ok=True)
     metrics, failures, series = {}, {}, {}
-    drawn = {c.key for c in plan["lane"] if c.shape == "box" and c.fill_ratio == 0.5}   # the lane figure's
+    drawn = {c.key for study in ("lane", "dlc") for c in plan[study] if c.shape == "box" and c.fill_ratio == 0.5}
+    drawn |= {c.key for c in plan["braking"]}          # the figures' runs: their series are kept
     t0 = time.perf_counter()
     with dask_client(client, workers or (None if scheduler else 0), scheduler, log=log) as c:
         for i, outcome in enumerate(execute(jobs, c, pm=pm), 1):
             case = cases[outcome.key]
+            if outcome.result is not None and case.manoeuvre == "brake":
+                outcome.result.metrics.update(braking_metrics(outcome.result.series, trailer_axle_names(case.vehicle)))
             if outcome.result is not None:
                 outcome.result.save(out / "runs" / outcome.key)
             if outcome.error is not None:
@@ -74,13 +104,27 @@ def run_rollover(out_dir, backends=DEFAULT_BACKENDS, quick: bool = False, worker
                 metrics[outcome.key] = dict(outcome.result.metrics)
                 if outcome.key in drawn:
                     series[outcome.key] = outcome.result.series
-            srt = metrics.get(outcome.key, {}).get("srt_g")
-            log(f"[{i}/{len(jobs)}] {case.label}: " + (f"srt {srt:.3f} g" if srt is not None else
-                                                       f"FAILED: {outcome.error}" if outcome.error else "no rollover")
+            m = metrics.get(outcome.key, {})
+            srt, stop = m.get("srt_g"), m.get("stop_distance_m")
+            log(f"[{i}/{len(jobs)}] {case.label}: " + (f"FAILED: {outcome.error}" if outcome.error else
+                                                       f"srt {srt:.3f} g" if srt is not None else
+                                                       f"stop {stop:.2f} m" if stop is not None else "no rollover")
                 + f", wall {outcome.wall_s:.1f} s")
     wall = time.perf_counter() - t0
     _write_metrics_csv(out / "metrics.csv", cases, metrics)
-    return write_report(out, metrics, plan, backends, failures, wall, series)
+    recordings = {k: p for k, p in recordings.items() if (out / p).is_file()}
+    return write_report(out, metrics, plan, backends, failures, wall, series,
+                        recordings=recordings, recording_note=note or ("" if recordings else "no recordings were made"))
+
+
+def _recordings(plan: dict, backends, pm, record: bool) -> tuple[dict, str]:
+    """(key -> the recording's path relative to the output folder, the note when there are none), as
+    ``tanksim paper`` makes them (a Dask cluster's workers write them on their own machines)."""
+    if not record:
+        return {}, "recordings were switched off (--no-record)"
+    if not pm.hook.tanksim_make_recorder.get_hookimpls():
+        return {}, "no recorder plugin is installed (install tanksim-viz): no recordings were made"
+    return {k: f"recordings/{k}.rrd" for k in record_keys(plan, backends)}, ""
 
 
 def _write_metrics_csv(path: Path, cases: dict, metrics: dict) -> None:
