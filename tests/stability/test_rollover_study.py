@@ -1,6 +1,7 @@
 """``tanksim rollover``: tanks of equal volume, the plan, findings computed from the runs (a changed input
 changes the verdict), and the quick form writing every file its report links to."""
 
+import json
 import re
 from pathlib import Path
 
@@ -72,7 +73,20 @@ def test_quick_study_writes_every_linked_file_and_its_findings(tmp_path):
     text = (out / "REPORT.md").read_text()
     links = set(re.findall(r"\]\(([^)]+)\)", text)) | set(re.findall(r"`((?:data|figures)/[^`]+)`", text))
     assert links and all((out / p).is_file() for p in links)
-    assert (out / "metrics.csv").is_file() and len(list((out / "runs").iterdir())) == 25
+    # 25 runs of studies 1-5, 4 of the compartments-and-baffles study (3 tanks on vof, the rigid cargo)
+    assert (out / "metrics.csv").is_file() and len(list((out / "runs").iterdir())) == 29
+    # the new files: the trailer's trace in both lane changes, study 6's figure, three recordings
+    assert {"figures/double_lane_change.png", "data/double_lane_change.csv", "figures/compartments_flx.png",
+            "data/compartments_flx.csv"} <= links
+    assert len([p for p in links if p.startswith("recordings/") and p.endswith(".rrd")]) == 3
+    assert "x_trailer_axle_m" in (out / "data" / "lane_change.csv").read_text().splitlines()[0]
+    assert "Compartments and baffles" in text and "(rolling)" in text and "The trailer's last axle leaves" in text
+    # with every wheel rolling the brake torque sets the stop: the tanks' stops and the rigid cargo's agree
+    # within 3 % (the tractor's stop differs from the mass centre's by m_liquid / m_total times the liquid's
+    # shift, at most 0.51 x L / 4 = 1.5 m of 72 m = 2.1 %; measured 1.9 %)
+    stops = [json.loads((d / "metrics.json").read_text())["stop_distance_m"] for d in (out / "runs").iterdir()
+             if d.name.startswith("brake-") and not d.name.startswith("brake-in-turn")]
+    assert len(stops) == 4 and max(stops) / min(stops) - 1 < 0.03
     # the findings the quick form computes: the liquid lowers the threshold, the quasi-static comparison,
     # the full tank
     assert "Where the pendulum liquid costs the most threshold" in text
@@ -94,3 +108,16 @@ def test_ladders_find_the_first_rollover():
     metrics[cases[6].key]["rollover"] = False                  # the liquid no longer rolls at 0.5 g
     assert "in 0 of 1 comparisons" in _compare_text(A.threshold_of(metrics, cases, lambda c: c.amplitude_g),
                                                     "g", "amplitude")
+
+
+def test_recordings_of_representative_runs_or_the_reason_for_none():
+    from tanksim.plugins import get_plugin_manager
+    from tanksim.stability.runner import _recordings, record_keys
+    plan = build_plan(("rigid", "quasi-static", "pendulum"), quick=True, braking_backend="vof")
+    keys = record_keys(plan, ("rigid", "quasi-static", "pendulum"))
+    assert keys == ["lane-change-0.15g-24.4mps-tanker-5axle-box-fill0.500-pendulum",
+                    "tilt-table-semitrailer-box-fill0.500-pendulum",
+                    "brake-open-4000Nm-tanker-5axle-box-fill0.500-vof-grid24x8"]
+    assert record_keys(build_plan(("rigid",), quick=True), ("rigid",))[0].endswith("-rigid")   # no liquid: rigid
+    assert _recordings(plan, ("rigid",), get_plugin_manager(), False) == ({}, "recordings were switched off "
+                                                                               "(--no-record)")
