@@ -8,8 +8,8 @@ def add_parser(sub):
     p = sub.add_parser("rollover", help="the tanker stability study: rollover thresholds by shape, fill and liquid",
                        description="Tilt-table and ramp-steer rollover thresholds of the paper's tractor-semitrailer "
                                    "and of tanker-5axle with box, circular, elliptic and modified-oval tanks of equal "
-                                   "volume, for rigid cargo, the quasi-static load shift and sloshing liquid, and tanker-5axle braking with "
-                                   "an open tank, compartments and baffles (vof); writes "
+                                   "volume, for rigid cargo, the quasi-static load shift and sloshing liquid, and "
+                                   "tanker-5axle braking with an open tank, compartments and baffles (vof); writes "
                                    "REPORT.md, figures, data and every run into one folder.")
     p.add_argument("--out", metavar="DIR", default="rollover-report", help="output folder (default ./rollover-report)")
     p.add_argument("--backends", metavar="A,B,...", default="rigid,quasi-static,pendulum",

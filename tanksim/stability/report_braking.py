@@ -151,6 +151,6 @@ def section(lines, metrics: dict, plan: dict, series: dict, out) -> None:
                 ": at the friction limit the trailer axles' normal loads set the force of their locked wheels, and "
                 "the liquid's surge, which the walls change, moves those loads."))
         b("")
-    b(f"The baffles are zero-thickness plates with no orifice loss: in a 0.1 g braking step of a circular tank one "
+    b("The baffles are zero-thickness plates with no orifice loss: in a 0.1 g braking step of a circular tank one "
       "baffle of open ratio 0.3 lowered the peak F_x by 7.3 %, at 0.3 g not at all (plugins/vof/tests/"
       "test_vof_baffles.py): the model's baffle redirects the flow; a real orifice's losses are not in it.\n")

@@ -9,7 +9,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 from .plan import LANE_VEHICLE  # noqa: E402
 from .traces import off_tracking_m, series_traces  # noqa: E402
