@@ -142,6 +142,14 @@ def section(lines, metrics: dict, plan: dict, series: dict, out) -> None:
             if o and fr:
                 b(f"- The open tank's smoothed peak F_Lx is {o / fr:.2f} times the frozen liquid's ({_kn(fr)} kN): the "
                   "slosh overshoot the internal walls are there to cut.")
+        if "frozen" in rows and "open" in rows:
+            fr = rows["frozen"]
+            d = rows["open"]["stop_distance_m"] / fr["stop_distance_m"] - 1.0
+            wheels = "" if regime(rows) == "rolling" else (
+                "; the rigid cargo's wheels lock too" if fr.get("locked_axles") else
+                "; the rigid cargo's wheels keep rolling: the liquid's surge unloads the trailer axles, which lock")
+            b(f"- The open tank's stop against the rigid cargo's ({fr['stop_distance_m']:.2f} m): {100 * d:+.1f} %"
+              f"{wheels}.")
         stops = [m["stop_distance_m"] for k, m in rows.items() if k in B.TANK_LAYOUTS]
         if len(stops) > 1:
             spread = max(stops) / min(stops) - 1.0

@@ -91,3 +91,4 @@ def test_verdicts_follow_the_runs(tmp_path):
     assert "3 compartments: peak F_Lx (smoothed) 70.0 kN against the open tank's 66.0 kN, higher by 6 %: " \
            "**disagrees**" in text
     assert "lower by 24 %: **agrees**" in text and "(friction-limited)" in text
+    assert "the rigid cargo's wheels keep rolling" in text
