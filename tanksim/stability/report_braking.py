@@ -73,10 +73,10 @@ def verdict(rel: float | None) -> str:
     if rel is None:
         return "not measured"
     if rel < -LOWER_REL:
-        return f"lower by {-100 * rel:.0f} %: **agrees** with the literature (lower)"
+        return f"lower by {-100 * rel:.1f} %: **agrees** with the literature (lower)"
     if rel > LOWER_REL:
-        return f"higher by {100 * rel:.0f} %: **disagrees** with the literature (lower)"
-    return f"within {100 * LOWER_REL:g} % ({100 * rel:+.0f} %): **disagrees** with the literature (lower)"
+        return f"higher by {100 * rel:.1f} %: **disagrees** with the literature (lower)"
+    return f"within {100 * LOWER_REL:g} % ({100 * rel:+.1f} %): **disagrees** with the literature (lower)"
 
 
 def _kn(v) -> str:

@@ -80,15 +80,15 @@ def test_verdicts_follow_the_runs(tmp_path):
     peaks = {"open": 66e3, "compartments": 55e3, "baffles": 64e3, "frozen": 42e3}
     plan, metrics = fake(peaks)
     text = write_report(tmp_path, metrics, plan, ("rigid",), {}, 1.0, {}).read_text()
-    assert "3 compartments: peak F_Lx (smoothed) 55.0 kN against the open tank's 66.0 kN, lower by 17 %: **agrees**" \
+    assert "3 compartments: peak F_Lx (smoothed) 55.0 kN against the open tank's 66.0 kN, lower by 16.7 %: **agrees**" \
         in text
-    assert "2 baffles (0.3 open): peak F_Lx (smoothed) 64.0 kN against the open tank's 66.0 kN, within 5 % (-3 %): " \
+    assert "2 baffles (0.3 open): peak F_Lx (smoothed) 64.0 kN against the open tank's 66.0 kN, within 5 % (-3.0 %): " \
            "**disagrees**" in text
     assert "(rolling)" in text and "1.57 times the frozen liquid's" in text
     # change the inputs: the compartments no longer lower the peak, the baffles do; a wheel locks
     plan, metrics = fake({**peaks, "compartments": 70e3, "baffles": 50e3}, locked=("open",))
     text = write_report(tmp_path, metrics, plan, ("rigid",), {}, 1.0, {}).read_text()
-    assert "3 compartments: peak F_Lx (smoothed) 70.0 kN against the open tank's 66.0 kN, higher by 6 %: " \
+    assert "3 compartments: peak F_Lx (smoothed) 70.0 kN against the open tank's 66.0 kN, higher by 6.1 %: " \
            "**disagrees**" in text
-    assert "lower by 24 %: **agrees**" in text and "(friction-limited)" in text
+    assert "lower by 24.2 %: **agrees**" in text and "(friction-limited)" in text
     assert "the rigid cargo's wheels keep rolling" in text
