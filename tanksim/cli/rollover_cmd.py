@@ -12,8 +12,9 @@ def add_parser(sub):
                                    "tanker-5axle braking with an open tank, compartments and baffles (vof); writes "
                                    "REPORT.md, figures, data and every run into one folder.")
     p.add_argument("--out", metavar="DIR", default="rollover-report", help="output folder (default ./rollover-report)")
-    p.add_argument("--backends", metavar="A,B,...", default="rigid,quasi-static,pendulum",
-                   help="liquid models to compare (default rigid,quasi-static,pendulum; rigid is always run)")
+    p.add_argument("--backends", metavar="A,B,...", default=None,
+                   help="liquid models to compare (default rigid,quasi-static,pendulum,vof, those installed; rigid is "
+                        "always run; vof runs the tilt tables and the single lane change of the full study)")
     p.add_argument("--quick", action="store_true", help="reduced form: a few cases (the CI run)")
     p.add_argument("--no-record", action="store_true", help="no 3-D recordings")
     where = p.add_mutually_exclusive_group()
@@ -31,7 +32,8 @@ def run(args) -> int:
     from ..stability.runner import run_rollover
 
     check_writable_dir(args.out, "--out")
-    report = run_rollover(args.out, backends=args.backends.split(","), quick=args.quick, workers=args.workers,
+    backends = args.backends.split(",") if args.backends is not None else None
+    report = run_rollover(args.out, backends=backends, quick=args.quick, workers=args.workers,
                           scheduler=args.scheduler, record=not args.no_record)
     print(f"report: {report}")
     return 0

@@ -24,8 +24,10 @@ from .cases import SHAPES, StabilityCase
 
 VEHICLES = ("semitrailer", "tanker-5axle")
 FILLS = (0.3, 0.5, 0.7, 0.9)
-DEFAULT_BACKENDS = ("rigid", "quasi-static", "pendulum")
-"""The rigid cargo, the quasi-static load shift and the sloshing liquid of the pendulum model."""
+DEFAULT_BACKENDS = ("rigid", "quasi-static", "pendulum", "vof")
+"""The rigid cargo, the quasi-static load shift, the sloshing liquid of the pendulum model and the flow (vof,
+where installed)."""
+
 FULL_TANK_BACKENDS = ("rigid", "quasi-static")
 PAYLOAD_FILL = 0.84
 """The fill at which the payload study's vehicle carries its liquid by design (tanker-5axle: petrol)."""
@@ -52,36 +54,42 @@ LATERAL = frozenset({"sway", "roll"})
 
 
 def build_plan(backends=DEFAULT_BACKENDS, quick: bool = False, supports=None,
-               options_for=None, braking_backend: str | None = None) -> dict[str, list[StabilityCase]]:
+               options_for=None, braking_backend: str | None = None,
+               flow_backends=()) -> dict[str, list[StabilityCase]]:
     """study id -> its cases. ``supports(backend, shape, fill)``: whether a backend takes that tank and
     fill (None: all do); cases it does not take are left out. ``options_for(backend, motions)``: the
     backend's options for a run exciting ``motions`` (a backend's ``options_for_motions``; None: none).
     ``braking_backend``: the flow backend of the compartments-and-baffles study (its own, whatever
-    ``backends`` says; None: that study is left out)."""
+    ``backends`` says; None: that study is left out). ``flow_backends``: the backends that solve the liquid's
+    flow (``model_kind`` "flow"): of the lateral studies they run only the full study's tilt tables and single
+    lane changes (a y-z run costs a few pendulum runs); the payload, ramp, ladders and turn are left to the
+    others."""
     table = QUICK if quick else FULL
     ok = supports or (lambda b, s, f: True)
     backends = tuple(dict.fromkeys(backends))
+    spot = tuple(b for b in backends if not (quick and b in flow_backends))   # the tilt table and the lane change
+    fast = tuple(b for b in backends if b not in flow_backends)               # every other lateral study
     options = {b: tuple(sorted((options_for(b, LATERAL) if options_for else {}).items())) for b in backends}
 
     def case(v, s, f, b, **kw):
         return StabilityCase(v, s, f, b, options=options[b], **kw)
     srt = [case(v, s, f, b) for v in table["vehicles"] for s in table["shapes"] for f in table["fills"]
-           for b in backends if ok(b, s, f)]
+           for b in spot if ok(b, s, f)]
     srt += [case(v, s, 1.0, b) for v in table["vehicles"] for s in table["shapes"]
             for b in backends if b in FULL_TANK_BACKENDS and ok(b, s, 1.0)]
     payload = []
     for v in table["payload_vehicles"]:
         rho = _liquid_density(v) * PAYLOAD_FILL
         payload += [case(v, s, f, b, density_kgpm3=rho / f) for s in table["payload_shapes"] for f in table["fills"]
-                    for b in backends if ok(b, s, f)]
+                    for b in fast if ok(b, s, f)]
         payload += [case(v, s, 1.0, b, density_kgpm3=rho) for s in table["payload_shapes"]
                     for b in backends if b in FULL_TANK_BACKENDS and ok(b, s, 1.0)]
     ramp = [case(v, s, 0.5, b, manoeuvre=m) for v in table["vehicles"] for s in table["ramp_shapes"]
-            for b in backends if b != "quasi-static" and ok(b, s, 0.5) for m in ("ramp-steer", "tilt-table")]
+            for b in fast if b != "quasi-static" and ok(b, s, 0.5) for m in ("ramp-steer", "tilt-table")]
     v = LANE_VEHICLE
-    ladder = [b for b in backends if b != "quasi-static"]    # no dynamics: the ladders compare rigid and slosh
+    ladder = [b for b in fast if b != "quasi-static"]    # no dynamics: the ladders compare rigid and slosh
     lane = [case(v, s, f, b, manoeuvre="lane-change") for s in table["lane_shapes"] for f in table["lane_fills"]
-            for b in backends if ok(b, s, f)]
+            for b in spot if ok(b, s, f)]
     severity = [case(v, s, 0.5, b, manoeuvre="lane-change", amplitude_g=a) for s in table["lane_shapes"]
                 for b in ladder if ok(b, s, 0.5) for a in table["severities"]]
     dlc = [case(v, s, 0.5, b, manoeuvre="double-lane-change", speed_mps=kmh / 3.6) for s in table["lane_shapes"]

@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 from ..errors import InputError, UnknownBackendError
+from ..report.backends import BackendTraits
 from ..sweep.table import scalar_metrics
 from .braking import braking_metrics, trailer_axle_names
 from .plan import DEFAULT_BACKENDS, build_plan, unique_cases
@@ -38,8 +39,6 @@ def _capabilities(pm):
 
 RECORDING_RATE_HZ = 25.0
 """Frames per simulated second of the study's recordings (the paper's)."""
-BRAKING_BACKEND = "vof"
-"""The flow backend of the compartments-and-baffles study (run if installed, whatever ``--backends`` says)."""
 
 
 def record_keys(plan: dict, backends) -> list[str]:
@@ -58,9 +57,10 @@ def record_keys(plan: dict, backends) -> list[str]:
     return list(dict.fromkeys(out))
 
 
-def run_rollover(out_dir, backends=DEFAULT_BACKENDS, quick: bool = False, workers: int | None = None,
+def run_rollover(out_dir, backends=None, quick: bool = False, workers: int | None = None,
                  scheduler: str | None = None, log=None, client=None, record: bool = True) -> Path:
-    """Run the study for ``backends`` into ``out_dir``; returns REPORT.md's path. ``record``: write the
+    """Run the study for ``backends`` (None: those of :data:`~tanksim.stability.plan.DEFAULT_BACKENDS` that are
+    installed) into ``out_dir``; returns REPORT.md's path. ``record``: write the
     :func:`record_keys` runs' 3-D recordings into ``recordings/`` (needs a recorder plugin)."""
     from ..plugins import backend_registry, get_plugin_manager
     from ..sweep.executor import Job, dask_client, execute
@@ -69,19 +69,22 @@ def run_rollover(out_dir, backends=DEFAULT_BACKENDS, quick: bool = False, worker
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {str(out)!r} exists and is not a folder")
+    pm = get_plugin_manager()
+    known = set(backend_registry(pm))
+    if backends is None:
+        backends = [b for b in DEFAULT_BACKENDS if b in known]
     backends = tuple(dict.fromkeys(b.strip() for b in backends if b.strip()))
     if not backends:
         raise InputError("--backends is empty: give at least one backend")
-    pm = get_plugin_manager()
-    known = set(backend_registry(pm))
     missing = [b for b in backends if b not in known]
     if missing:
         raise UnknownBackendError(f"backend(s) {missing} not installed; available: {', '.join(sorted(known))}")
     if "rigid" not in backends:
         backends = ("rigid",) + backends          # every finding is against rigid cargo
     supports, options_for = _capabilities(pm)
+    flow = BackendTraits(pm).installed("flow")  # the compartments study's backend, whatever --backends says
     plan = build_plan(backends, quick=quick, supports=supports, options_for=options_for,
-                      braking_backend=BRAKING_BACKEND if BRAKING_BACKEND in known else None)
+                      braking_backend=flow[0] if flow else None, flow_backends=flow)
     cases = unique_cases(plan)
     recordings, note = _recordings(plan, backends, pm, record)
     jobs = [Job(k, c.config(DT_S), rrd_path=str(out / recordings[k]) if k in recordings else None,

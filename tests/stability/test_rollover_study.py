@@ -38,6 +38,19 @@ def test_the_plan_runs_what_each_backend_takes():
     assert {c.manoeuvre for c in plan["ramp"]} == {"ramp-steer", "tilt-table"}
 
 
+def test_a_flow_backend_runs_the_tilt_tables_and_the_lane_change_of_the_full_study():
+    backends = ("rigid", "pendulum", "vof")
+    full = build_plan(backends, flow_backends=("vof",))
+    with_flow = {study for study, cases in full.items() if any(c.backend == "vof" for c in cases)}
+    assert with_flow == {"srt", "lane"}
+    assert len([c for c in full["srt"] if c.backend == "vof"]) == len([c for c in full["srt"] if c.backend == "pendulum"])
+    assert all(any(c.backend == "pendulum" for c in full[s]) for s in ("payload", "ramp", "severity", "dlc", "turn"))
+    quick = build_plan(backends, quick=True, flow_backends=("vof",))
+    assert not any(c.backend == "vof" for cases in quick.values() for c in cases)
+    # without the capability named, every study runs every backend it is given
+    assert any(c.backend == "vof" for c in build_plan(backends)["severity"])
+
+
 def fake(srt):
     """metrics and cases for (vehicle, shape, fill, backend) -> srt_g."""
     cases, metrics = [], {}
