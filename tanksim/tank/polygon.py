@@ -10,6 +10,7 @@ chords of a line inside it (for drawing a free surface).
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from ..errors import ParameterError
 from .moments import AreaProperties, properties_from_raw
@@ -22,20 +23,36 @@ _BLOCK = 256
 def polygon_raw_moments(points: np.ndarray, ref_m) -> np.ndarray:
     """Raw moments (see :mod:`tanksim.tank.moments`) about ``ref_m`` of the polygon with
     vertices ``points`` (N, 2), closed implicitly; positive for counter-clockwise order."""
-    d = np.asarray(points, dtype=float) - np.asarray(ref_m, dtype=float)
-    if len(d) < 3:
-        return np.zeros(6)
-    y0, z0 = d[:, 0], d[:, 1]
-    y1, z1 = np.roll(y0, -1), np.roll(z0, -1)
-    cr = y0 * z1 - y1 * z0
-    return np.array([
-        cr.sum() / 2.0,
-        ((y0 + y1) * cr).sum() / 6.0,
-        ((z0 + z1) * cr).sum() / 6.0,
-        ((y0 * y0 + y0 * y1 + y1 * y1) * cr).sum() / 12.0,
-        ((z0 * z0 + z0 * z1 + z1 * z1) * cr).sum() / 12.0,
-        ((y0 * z1 + 2.0 * y0 * z0 + 2.0 * y1 * z1 + y1 * z0) * cr).sum() / 24.0,
-    ])
+    p = np.ascontiguousarray(points, dtype=float).reshape(-1, 2)
+    ref = np.asarray(ref_m, dtype=float)
+    return _raw_moments(p, float(ref[0]), float(ref[1]))
+
+
+@njit(cache=True)
+def _raw_moments(p, ref_y, ref_z):
+    # one pass over the edges (the quasi-static backend calls this a few times per coupled step)
+    out = np.zeros(6)
+    m = len(p)
+    if m < 3:
+        return out
+    for i in range(m):
+        j = i + 1 if i + 1 < m else 0
+        y0, z0 = p[i, 0] - ref_y, p[i, 1] - ref_z
+        y1, z1 = p[j, 0] - ref_y, p[j, 1] - ref_z
+        cr = y0 * z1 - y1 * z0
+        out[0] += cr
+        out[1] += (y0 + y1) * cr
+        out[2] += (z0 + z1) * cr
+        out[3] += (y0 * y0 + y0 * y1 + y1 * y1) * cr
+        out[4] += (z0 * z0 + z0 * z1 + z1 * z1) * cr
+        out[5] += (y0 * z1 + 2.0 * y0 * z0 + 2.0 * y1 * z1 + y1 * z0) * cr
+    out[0] /= 2.0
+    out[1] /= 6.0
+    out[2] /= 6.0
+    out[3] /= 12.0
+    out[4] /= 12.0
+    out[5] /= 24.0
+    return out
 
 
 def polygon_properties(points: np.ndarray, empty_at_m=None) -> AreaProperties:
@@ -52,34 +69,65 @@ def polygon_properties(points: np.ndarray, empty_at_m=None) -> AreaProperties:
 def clip_polygon(points: np.ndarray, normal: np.ndarray, level: float) -> np.ndarray:
     """Vertices of ``polygon ∩ {x : normal . x <= level}`` in order (Sutherland-Hodgman
     against one line). A vertex on the line counts as inside."""
-    p = np.asarray(points, dtype=float)
-    s = p @ normal - level
-    inside = s <= 0.0
-    s1, p1, inside1 = np.roll(s, -1), np.roll(p, -1, axis=0), np.roll(inside, -1)
-    crossing = inside != inside1
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(crossing, s / (s - s1), 0.0)
-    x = p + t[:, None] * (p1 - p)
-    # Per edge i: the start vertex if inside, then the crossing point if the edge crosses.
-    candidates = np.stack([p, x], axis=1).reshape(-1, 2)
-    keep = np.stack([inside, crossing], axis=1).reshape(-1)
-    return candidates[keep]
+    n = np.asarray(normal, dtype=float)
+    return _clip(np.ascontiguousarray(points, dtype=float).reshape(-1, 2), float(n[0]), float(n[1]), float(level))
+
+
+@njit(cache=True)
+def _clip(p, n0, n1, level):
+    m = len(p)
+    out = np.empty((2 * m, 2))
+    k = 0
+    for i in range(m):
+        j = i + 1 if i + 1 < m else 0
+        s = p[i, 0] * n0 + p[i, 1] * n1 - level
+        s1 = p[j, 0] * n0 + p[j, 1] * n1 - level
+        inside = s <= 0.0
+        # per edge i: the start vertex if inside, then the crossing point if the edge crosses
+        if inside:
+            out[k, 0] = p[i, 0]
+            out[k, 1] = p[i, 1]
+            k += 1
+        if inside != (s1 <= 0.0):
+            t = s / (s - s1)
+            out[k, 0] = p[i, 0] + t * (p[j, 0] - p[i, 0])
+            out[k, 1] = p[i, 1] + t * (p[j, 1] - p[i, 1])
+            k += 1
+    return out[:k].copy()
 
 
 def line_chords(points: np.ndarray, normal: np.ndarray, level: float) -> np.ndarray:
     """Pieces of the line ``normal . x = level`` inside the polygon, shape (k, 2, 2): the
     boundary crossings sorted along ``t = (n_z, -n_y)`` (increasing y for a level line) and
     paired (Jordan: they alternate in / out). Same inside rule as :func:`clip_polygon`."""
-    p = np.asarray(points, dtype=float)
-    s = p @ normal - level
-    inside = s <= 0.0
-    s1, p1 = np.roll(s, -1), np.roll(p, -1, axis=0)
-    crossing = inside != np.roll(inside, -1)
-    t = s[crossing] / (s[crossing] - s1[crossing])
-    x = p[crossing] + t[:, None] * (p1[crossing] - p[crossing])
-    along = x @ np.array([normal[1], -normal[0]])
-    x = x[np.argsort(along, kind="stable")]
-    return x[: len(x) // 2 * 2].reshape(-1, 2, 2)
+    n = np.asarray(normal, dtype=float)
+    return _chords(np.ascontiguousarray(points, dtype=float).reshape(-1, 2), float(n[0]), float(n[1]), float(level))
+
+
+@njit(cache=True)
+def _chords(p, n0, n1, level):
+    m = len(p)
+    x = np.empty((m, 2))
+    k = 0
+    for i in range(m):
+        j = i + 1 if i + 1 < m else 0
+        s = p[i, 0] * n0 + p[i, 1] * n1 - level
+        s1 = p[j, 0] * n0 + p[j, 1] * n1 - level
+        if (s <= 0.0) != (s1 <= 0.0):
+            t = s / (s - s1)
+            x[k, 0] = p[i, 0] + t * (p[j, 0] - p[i, 0])
+            x[k, 1] = p[i, 1] + t * (p[j, 1] - p[i, 1])
+            k += 1
+    along = np.empty(k)
+    for i in range(k):
+        along[i] = x[i, 0] * n1 - x[i, 1] * n0
+    order = np.argsort(along, kind="mergesort")   # stable, as the crossings' order on ties
+    pairs = k // 2
+    out = np.empty((pairs, 2, 2))
+    for q in range(2 * pairs):
+        out[q // 2, q % 2, 0] = x[order[q], 0]
+        out[q // 2, q % 2, 1] = x[order[q], 1]
+    return out
 
 
 def _orient(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
