@@ -23,8 +23,8 @@ $(STAMP): $(PYPROJECTS)
 demo: $(STAMP)
 	$(BIN)/tanksim paper --out $(OUT)/paper --workers 2
 
-test: $(STAMP)   # -rs lists every skip with its reason; with CI=true a skip fails the run (conftest.py)
-	$(BIN)/python -m pytest -q -rs
+test: $(STAMP)   # -rs lists every skip with its reason (with CI=true a skip fails the run: conftest.py); the 15 slowest tests last
+	$(BIN)/python -m pytest -q -rs --durations=15
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

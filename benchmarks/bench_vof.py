@@ -18,30 +18,34 @@ per second (cells x steps / wall s), wall seconds per simulated second and milli
 step. The first call compiles the numba kernels (cached on disk); a warm-up run on a small grid
 is done first so compile time is not counted.
 
-Measured on the shared 2-core machine under a load average of ~6 (other jobs: about 3x an idle
-machine's wall times; one run each, after the fused step kernels):
+Measured on the 2-core machine with the fused step kernels, the fused multigrid solve and the merged small
+cut cells (``--repeat 3``, medians; load average 0.2-0.9, a quiet machine):
 
-    tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N
-     box     128x56    xz   mgcg    8.0    26.37   4080     6.46   1.109e+06     3.30   16.6     44596   10008.8
-     box      64x64    yz   mgcg    4.0     6.84    879     7.78   5.263e+05     1.71   14.6     29514  -10543.6
-circular      64x64    yz   mgcg    4.0   200.84  24384     8.24   4.973e+05    50.21      -     30171  -10455.6
-     box   64x24x28   3-D   mgcg    2.0    52.44    517   101.43   4.240e+05    26.22   21.5     44428   29921.7
-     box   64x24x28   3-D  split    2.0    14.69    890    16.50   2.606e+06     7.34      -    100121   30951.6
+    tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
+     box     128x56    xz   mgcg    8.0    10.77   4080     2.64   2.715e+06     1.35   16.6     44596   10008.8   6.6e-14
+     box      64x64    yz   mgcg    4.0     1.21    879     1.37   2.980e+06     0.30   14.6     29514  -10543.6   4.9e-14
+circular      64x64    yz   mgcg    4.0     1.88    901     2.09   1.958e+06     0.47    nan     30185  -10456.7  -3.5e-14
+     box   64x24x28   3-D   mgcg    2.0    11.97    517    23.16   1.857e+06     5.99   21.5     44428   29921.7   4.4e-13
+     box   64x24x28   3-D  split    2.0     7.93    890     8.90   4.830e+06     3.96    nan    100121   30951.6   4.4e-13
 
-(the load swung between ~3 and ~6 during that run: the 128x56 case ran in a quiet stretch, the circular
-one in a busy one). Before and after the fused step kernels, run alternately in one session (two rounds,
-wall s, load ~4 then ~6; same steps, PCG iterations and F max to the last digit):
+At the start of the same session, before these three changes, the 128x56 case took 34.9 s on the same
+machine at load ~0.7 (4080 steps, the same F max): 3.2x. OpenFOAM's interFoam (v1912, serial) takes about
+100 s on this machine for the same case and grid: 9.3x that. The 3-D exact projection: 11.97 s (8 s was the
+aim; 56.8 s under load ~6 before). The circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
+the small cut cells were merged, ``tanksim_vof.merging``; ``benchmarks/bench_cutcells.py`` compares the
+two step bounds in one run). ("PCG it" is counted by the box's solver object only.)
+
+Before and after the fused step kernels alone, run alternately in one session (two rounds, wall s, load ~4
+then ~6; same steps, PCG iterations and F max to the last digit):
 
     case                 old round 1  new round 1   old round 2  new round 2
     128x56 x-z, 8 s           60.00        51.31         85.10        80.58
     64x64 y-z box, 4 s         7.44         5.85         13.01         8.41
     64x24x28 3-D, 2 s         36.11        25.66         73.73        57.11
 
-The projection is 85 % of a 128x56 step and more in 3-D, so the whole-run ratios (0.65-0.95) are set by
-it and by the load; the phases below show the rest.
-
-The circular tank in y-z 64x64 (cut cells): 28x as many steps as the box, the smallest cut cells' Courant
-bound (a face's aperture over its cell's open fraction) setting the step; merging small cells would lift it.
+The fused multigrid solve alone (``benchmarks/bench_multigrid.py``, the same captured systems timed old and
+new alternately, load ~6): 128x56 4.40 -> 1.47 ms per solve (3.0x, 14.7 iterations either way), 64x24x28
+30.6 -> 12.9 ms (2.4x).
 
 Where the time goes (``--profile``: 128x56 x-z, the case's first 2 s, 1005 steps; perf_counter around the
 backend's phase methods, wrapped on the instance; ms per step, load average ~4.5 on the shared machine, so
