@@ -48,8 +48,9 @@ def test_rest_stays_at_rest(tank, fill):
 
 @pytest.mark.parametrize("tank", [CIRCLE, ELLIPSE], ids=["circular", "elliptic"])
 def test_half_full_frequency_converges(in_yz, tank):
-    # measured against the FE mode: circular +0.83 % (16x16), +0.47 % (24x24); elliptic +0.39 %, +0.24 %:
-    # within the 1.5 % and shrinking with the cell size (the same as the thin 3-D grids)
+    # measured against the FE mode: circular +0.99 % (16x16), +0.585 % (24x24); elliptic +0.34 % (24x24),
+    # with the small cut cells merged (+0.83 / +0.47 / +0.24 % before: the longer step, not the merging,
+    # moved them): within the 1.5 % and shrinking with the cell size
     errors = []
     for grid in ("16x16", "24x24"):
         in_yz(grid)
@@ -63,8 +64,10 @@ def test_half_full_frequency_converges(in_yz, tank):
 @pytest.mark.parametrize("tank, fill", [(CIRCLE, 0.3), (CIRCLE, 0.7), (ELLIPSE, 0.3), (ELLIPSE, 0.7)],
                          ids=["circular-0.3", "circular-0.7", "elliptic-0.3", "elliptic-0.7"])
 def test_low_and_high_fill_frequency_on_40_cells(in_yz, tank, fill):
-    # measured on 32 / 40 / 48 / 64 cells: circular 0.3 +1.38 / +0.63 / -0.34 / +0.52 %, 0.7 -1.66 / -0.27 /
-    # +1.01 / -0.35 %; elliptic 0.3 +0.71 / +0.45 / -0.22 / +0.23 %, 0.7 -0.77 / -0.26 / +0.65 / +0.05 %: the
+    # measured on 32 / 40 / 48 / 64 cells before the small cut cells were merged: circular 0.3 +1.38 / +0.63 /
+    # -0.34 / +0.52 %, 0.7 -1.66 / -0.27 / +1.01 / -0.35 %; elliptic 0.3 +0.71 / +0.45 / -0.22 / +0.23 %, 0.7
+    # -0.77 / -0.26 / +0.65 / +0.05 % (merged, on 40 cells: circular +0.62 / -0.24 %, elliptic +0.29 / -0.21 %;
+    # circular 0.7 on 48: +1.10 %): the
     # error swings with where the surface lies in its cell row (as the box's without any cut cell) inside
     # an envelope that narrows with the grid; from 40 cells within the 1.5 %
     in_yz("40x40")
