@@ -3,7 +3,6 @@ amplification, the severity ladder to rollover, and the double lane change's hig
 
 from __future__ import annotations
 
-import csv
 
 import matplotlib
 
@@ -14,7 +13,8 @@ import numpy as np  # noqa: E402
 from . import analysis as A  # noqa: E402
 from .cases import LANE_AMPLITUDE_G, LANE_FREQUENCY_HZ, LANE_SPEED_MPS, SHAPES  # noqa: E402
 from .plan import LANE_VEHICLE  # noqa: E402
-from .report_paths import TRACE_COLUMNS, dlc_figure, draw_traces, finish_top, off_tracking_text  # noqa: E402
+from .report_paths import (TRACE_COLUMNS, dlc_figure, draw_traces, finish_top, off_tracking_text,  # noqa: E402
+                           save_figure)
 
 
 def section_number(lines) -> int:
@@ -51,14 +51,8 @@ def lane_figure(out, series: dict, cases) -> tuple[str | None, list]:
         a.legend(fontsize=7)
     fig.suptitle(f"{LANE_VEHICLE}, box, 1/2 fill: single lane change at {3.6 * LANE_SPEED_MPS:.0f} km/h, "
                  f"{LANE_FREQUENCY_HZ:g} Hz, {LANE_AMPLITUDE_G:g} g")
-    fig.tight_layout()
-    fig.savefig(out / "figures" / "lane_change.png", dpi=100)
-    plt.close(fig)
-    with open(out / "data" / "lane_change.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["backend", "t_s", "x_m", "y_m", "ltr_trailer"] + TRACE_COLUMNS)
-        w.writerows(rows)
-    return "figures/lane_change.png", offs
+    return save_figure(fig, out, "lane_change", ["backend", "t_s", "x_m", "y_m", "ltr_trailer"] + TRACE_COLUMNS,
+                       rows), offs
 
 
 def lane_section(lines, metrics: dict, plan: dict, backends, series: dict, out) -> None:

@@ -68,14 +68,21 @@ def dlc_figure(out, series: dict, cases, metrics: dict) -> tuple[str | None, lis
     top.legend(fontsize=7)
     fig.suptitle(f"{LANE_VEHICLE}, box, 1/2 fill: double lane change (ISO 3888-1 path), the fastest run without "
                  "rollover per backend")
+    return save_figure(fig, out, "double_lane_change", ["backend", "speed_kmh", "t_s", "x_m", "y_m"] + TRACE_COLUMNS,
+                       rows), offs
+
+
+def save_figure(fig, out, name: str, header: list, rows: list) -> str:
+    """Write ``fig`` to figures/<name>.png and its data (``header``, ``rows``) to data/<name>.csv under ``out``;
+    returns the figure's path relative to ``out``."""
     fig.tight_layout()
-    fig.savefig(out / "figures" / "double_lane_change.png", dpi=100)
+    fig.savefig(out / "figures" / f"{name}.png", dpi=100)
     plt.close(fig)
-    with open(out / "data" / "double_lane_change.csv", "w", newline="") as f:
+    with open(out / "data" / f"{name}.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["backend", "speed_kmh", "t_s", "x_m", "y_m"] + TRACE_COLUMNS)
+        w.writerow(header)
         w.writerows(rows)
-    return "figures/double_lane_change.png", offs
+    return f"figures/{name}.png"
 
 
 def off_tracking_text(offs) -> str:
