@@ -251,6 +251,13 @@ class FluidBackend(abc.ABC):
         return {}
 
     @classmethod
+    def relative_cost(cls, options: dict) -> float:
+        """Rough wall time per simulated second of a run built with ``options``, relative to a run with
+        rigid cargo (1). Used only to order runs on a cluster (the costliest first, so that no long run
+        starts last), never for results. Default 1."""
+        return 1.0
+
+    @classmethod
     def options_for_motions(cls, motions) -> dict:
         """Default options for a run whose manoeuvre excites ``motions`` (names of MOTIONS), used
         when the user gives the backend no options (e.g. a 2-D model's plane). Default: none."""

@@ -44,6 +44,11 @@ class QuasiStaticBackend(FluidBackend):
     resolved_motions = frozenset({"surge", "sway", "roll", "pitch"})
 
     @classmethod
+    def relative_cost(cls, options: dict) -> float:
+        """About 2.5 (wall time per simulated second over a rigid-cargo run's, measured in the rollover study)."""
+        return 2.5
+
+    @classmethod
     def describe_model(cls, options: dict, tank=None) -> str:
         return "quasi-static load shift: the free surface normal to the apparent gravity at every step"
 

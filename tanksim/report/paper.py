@@ -184,14 +184,16 @@ def run_paper(out_dir, backends=DEFAULT_BACKENDS, quick=False, grid=None, dt_s=N
         bar = tqdm(total=round(sum(est.values()), 1), unit="sim s", desc="tanksim paper", file=sys.stderr,
                    dynamic_ncols=True, mininterval=0.5,
                    bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]{postfix}")
+    from ..sweep.cost import run_costs
     from ..sweep.executor import Job
+    costs = run_costs(configs, est, pm)
     jobs = []
     for key in runs:
         rrd = None
         if key in record_keys:
             pr.recordings[key] = f"recordings/{key}.rrd"
             rrd = str(out / pr.recordings[key])
-        jobs.append(Job(key, configs[key], rrd_path=rrd, rrd_rate_hz=RECORDING_RATE_HZ))
+        jobs.append(Job(key, configs[key], rrd_path=rrd, rrd_rate_hz=RECORDING_RATE_HZ, cost=costs[key]))
     wall0 = time.perf_counter()
     try:
         _run_cases(pr, runs, jobs, est, out, pm, bar, log, client=client, workers=workers, scheduler=scheduler)

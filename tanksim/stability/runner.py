@@ -63,6 +63,7 @@ def run_rollover(out_dir, backends=None, quick: bool = False, workers: int | Non
     installed) into ``out_dir``; returns REPORT.md's path. ``record``: write the
     :func:`record_keys` runs' 3-D recordings into ``recordings/`` (needs a recorder plugin)."""
     from ..plugins import backend_registry, get_plugin_manager
+    from ..sweep.cost import run_costs
     from ..sweep.executor import Job, dask_client, execute
 
     log = log or (lambda msg: print(msg, file=sys.stderr))
@@ -87,8 +88,10 @@ def run_rollover(out_dir, backends=None, quick: bool = False, workers: int | Non
                       braking_backend=flow[0] if flow else None, flow_backends=flow)
     cases = unique_cases(plan)
     recordings, note = _recordings(plan, backends, pm, record)
-    jobs = [Job(k, c.config(DT_S), rrd_path=str(out / recordings[k]) if k in recordings else None,
-                rrd_rate_hz=RECORDING_RATE_HZ) for k, c in cases.items()]
+    configs = {k: c.config(DT_S) for k, c in cases.items()}
+    costs = run_costs(configs, pm=pm)
+    jobs = [Job(k, configs[k], rrd_path=str(out / recordings[k]) if k in recordings else None,
+                rrd_rate_hz=RECORDING_RATE_HZ, cost=costs[k]) for k in cases]
     out.mkdir(parents=True, exist_ok=True)
     metrics, failures, series = {}, {}, {}
     drawn = {c.key for study in ("lane", "dlc") for c in plan[study] if c.shape == "box" and c.fill_ratio == 0.5}

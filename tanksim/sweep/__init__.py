@@ -5,6 +5,7 @@
 - :mod:`~tanksim.sweep.keys`: case keys from the varying parameters;
 - :mod:`~tanksim.sweep.executor`: running jobs serially or on a Dask cluster (also used by
   ``tanksim paper``);
+- :mod:`~tanksim.sweep.cost`: each run's estimated cost, which orders the runs on a cluster;
 - :mod:`~tanksim.sweep.table`: results.csv / results.parquet;
 - :mod:`~tanksim.sweep.progress`: the bar over cases;
 - :mod:`~tanksim.sweep.runner`: :func:`run_sweep`, the whole sweep.

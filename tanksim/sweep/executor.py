@@ -32,12 +32,15 @@ single-threaded worker per core does not oversubscribe the cores."""
 @dataclass(frozen=True)
 class Job:
     """One case to run: ``key``, ``config`` (a SimulationConfig); ``rrd_path``: write a recording
-    there at ``rrd_rate_hz`` frames per simulated second (needs a recorder plugin)."""
+    there at ``rrd_rate_hz`` frames per simulated second (needs a recorder plugin); ``cost``: a rough
+    estimate of its wall time in any unit (:func:`tanksim.sweep.cost.run_costs`), which orders the runs
+    on a cluster."""
 
     key: str
     config: object
     rrd_path: str | None = None
     rrd_rate_hz: float = 25.0
+    cost: float = 1.0
 
 
 @dataclass
@@ -82,9 +85,12 @@ def run_job(job: Job, pm=None, progress=None) -> Outcome:
 
 def execute(jobs: Iterable[Job], client=None, pm=None, progress_for=None, on_submit=None) -> Iterator[Outcome]:
     """Run ``jobs`` and yield their outcomes as they finish. ``client``: a ``distributed.Client``
-    (None: one after the other in this process, with ``pm`` and ``progress_for(job)`` -> the run's
-    progress object). ``on_submit(n)``: called with the number of jobs handed to the cluster. Jobs
-    not finished when the caller stops iterating (or is interrupted) are cancelled."""
+    (None: one after the other in this process, in the order given, with ``pm`` and
+    ``progress_for(job)`` -> the run's progress object). On a cluster the costliest jobs start
+    first (their ``cost``; equal costs in the order given): longest-processing-time-first, so that
+    no long run starts while the others are nearly done and the workers idle to the end.
+    ``on_submit(n)``: called with the number of jobs handed to the cluster. Jobs not finished when
+    the caller stops iterating (or is interrupted) are cancelled."""
     jobs = list(jobs)
     if client is None:
         for job in jobs:
@@ -93,8 +99,11 @@ def execute(jobs: Iterable[Job], client=None, pm=None, progress_for=None, on_sub
     from distributed import as_completed
 
     token = uuid.uuid4().hex[:8]
-    futures = {client.submit(run_job, job, key=f"tanksim-case-{token}-{i}", pure=False): job.key
-               for i, job in enumerate(jobs)}
+    order = longest_first(jobs)
+    # a higher priority starts first; submitting in that order too keeps it on any scheduler
+    futures = {client.submit(run_job, jobs[i], key=f"tanksim-case-{token}-{i}", pure=False,
+                             priority=len(order) - rank): jobs[i].key
+               for rank, i in enumerate(order)}
     if on_submit is not None:
         on_submit(len(futures))
     try:
@@ -109,6 +118,11 @@ def execute(jobs: Iterable[Job], client=None, pm=None, progress_for=None, on_sub
     finally:
         if futures:
             client.cancel(list(futures))
+
+
+def longest_first(jobs) -> list[int]:
+    """Indices of ``jobs`` by decreasing ``cost`` (a stable order: equal costs keep their places)."""
+    return sorted(range(len(jobs)), key=lambda i: -float(jobs[i].cost))
 
 
 def cluster_threads(client) -> int:

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..sim.results import to_jsonable
+from .cost import run_costs
 from .executor import Job, cluster_threads, dask_client, execute
 from .progress import CaseProgress
 from .spec import load_spec
@@ -58,7 +59,8 @@ def sweep(spec, client=None, out_dir=None, resume=False, workers=None, scheduler
     for case in todo:
         if case.config is None:   # rejected by run's checks: a failed case, nothing to run
             table.add(case.key, case.params, case.error, None)
-    jobs = [Job(c.key, c.config) for c in todo if c.config is not None]
+    costs = run_costs({c.key: c.config for c in todo if c.config is not None})
+    jobs = [Job(c.key, c.config, cost=costs[c.key]) for c in todo if c.config is not None]
     params = {c.key: c.params for c in cases}
     if resume:
         log(f"sweep: {len(kept)} of {len(cases)} case(s) already done, {len(jobs)} to run")

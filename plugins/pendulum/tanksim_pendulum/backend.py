@@ -92,6 +92,11 @@ class PendulumBackend(FluidBackend):
     }
 
     @classmethod
+    def relative_cost(cls, options: dict) -> float:
+        """About 1.2 (wall time per simulated second over a rigid-cargo run's, measured in the rollover study)."""
+        return 1.2
+
+    @classmethod
     def check_shape(cls, tank) -> None:
         """Accept the shapes of :data:`SHAPE_MODELS` and any tank with the prismatic interface, with
         compartments (one pendulum set each) but no baffles."""

@@ -194,6 +194,14 @@ class VofBackend(FluidBackend):
         return {"grid": grid} if grid else {}
 
     @classmethod
+    def relative_cost(cls, options: dict) -> float:
+        """1 + cells x (cells along the longest axis) / 40000 (see :meth:`FluidBackend.relative_cost`): a step
+        costs about the cell count and the stable step shrinks with the cell size. Measured wall time per
+        simulated second over a rigid-cargo run's: 3.4 on 64x28, 12.6 on 96x42, 2.8 on 48x40 (y-z)."""
+        cells, _ = plane_of(options)
+        return 1.0 + math.prod(cells) * max(cells) / 40000.0
+
+    @classmethod
     def options_for_motions(cls, motions) -> dict:
         """Options for a run exciting ``motions`` (see :meth:`FluidBackend.options_for_motions`): the
         y-z plane on its default grid when a lateral motion (sway, roll) is excited, else none (x-z)."""
