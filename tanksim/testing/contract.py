@@ -205,6 +205,12 @@ def check_slow_deceleration_loads_follow_the_frozen_liquid(cls, options: dict | 
     assert worst_z < 0.01 * m * G, (worst_z, m * G)
 
 
+def check_relative_cost_is_a_positive_number(cls, options: dict | None = None) -> None:
+    """``relative_cost`` (the cluster's run order) is a finite number > 0 for the contract options."""
+    cost = cls.relative_cost(contract_options(cls, options))
+    assert isinstance(cost, (int, float)) and math.isfinite(cost) and cost > 0.0, cost
+
+
 def check_every_shape(cls, tank_name: str, options: dict | None = None) -> None:
     """In the contract tank ``tank_name`` (:func:`contract_tanks`): a backend that does not model its
     shape or compartments refuses it with UnsupportedShapeError; one that does has the shape's frozen
@@ -272,6 +278,7 @@ class BackendContract:
     test_unknown_option_is_rejected = _contract_test(check_unknown_option_is_rejected)
     test_slow_deceleration_loads_follow_the_frozen_liquid = _contract_test(
         check_slow_deceleration_loads_follow_the_frozen_liquid)
+    test_relative_cost_is_a_positive_number = _contract_test(check_relative_cost_is_a_positive_number)
 
     @pytest.mark.parametrize("tank_name", CONTRACT_TANK_NAMES)
     def test_every_shape(self, tank_name):
