@@ -33,6 +33,8 @@ from .params import SHAPE_MODELS, DirectionModes, PendulumSet, pendulum_sets_fun
 from .prismatic import check_no_baffles
 
 DIRECTIONS = ("xy", "x", "y")
+LOAD_LIMIT_G = 10.0
+"""A liquid load over this many times the liquid's weight stops the run (:meth:`PendulumBackend._check_load`)."""
 #: Tank motions each pendulum set responds to: swing in x-z (surge, pitch) and in y-z (sway, roll).
 _DIRECTION_MOTIONS = {"x": frozenset({"surge", "pitch"}), "y": frozenset({"sway", "roll"})}
 
@@ -222,7 +224,29 @@ class PendulumBackend(FluidBackend):
         if not ok:
             raise FluidBackendError("pendulum: state became non-finite", motion.time_s)
         self._check_range(motion.time_s + dt)
+        self._check_load(motion.time_s + dt)
         return FluidLoads(self._out[:3].copy(), self._out[3:].copy())
+
+    def _check_load(self, time_s: float) -> None:
+        """A liquid load over :data:`LOAD_LIMIT_G` times the liquid's weight means the coupled run has gone
+        unstable (no road manoeuvre comes near it: at rest the load is 1 weight, a 1 g stop in a 0.5 g turn
+        about 1.6): :class:`FluidBackendError` naming the time, and when the slosh left the model's range.
+        Seen on tanker-5axle's 11.7 m tank half full braked at 11000 N m per wheel: the first pendulum
+        (18 m, 80 % of the liquid) swings to 0.3 rad, its bob 5 m forward and 0.8 m up, and the load the
+        staggered coupling applies one step late for it (the bob's mass along its swing, which the frozen
+        liquid in the vehicle's mass holds rigid) grows step by step with alternating sign, at 1 ms and
+        3 ms alike."""
+        m = self._cargo.mass_kg
+        f = self._out
+        load = math.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
+        if m > 0.0 and load > LOAD_LIMIT_G * m * STANDARD_GRAVITY_MPS2:
+            since = ("" if self.range_exceeded_s is None else
+                     f"; the slosh left the linear model's range at t = {self.range_exceeded_s:.3f} s (the liquid's "
+                     "mass centre past where the liquid piled against the wall can put it)")
+            raise FluidBackendError(
+                f"pendulum: the liquid's load reached {load:.3g} N, over {LOAD_LIMIT_G:g} times its weight, at "
+                f"t = {time_s:.3f} s: the coupled run has gone unstable{since}; the vof backend resolves such "
+                "sloshing", time_s)
 
     def _check_range(self, time_s: float) -> None:
         """The model's range. The pendulums shift the liquid's mass centre by m x_c = sum m_n L_n sin(theta_n).

@@ -53,3 +53,35 @@ def test_moderate_braking_stays_in_range():
     for k in range(1, 600):
         b.advance(braking(-0.3 * G, 0.01 * k), 0.01)
     assert b.range_exceeded_s is None and "range_exceeded_s" not in b.diagnostics()
+
+
+def test_a_load_over_ten_weights_stops_the_run_named():
+    # 15 g of apparent gravity straight down (the pendulums stay hanging, nothing leaves the range): the load,
+    # 15 weights, is past any road manoeuvre; 9 g is not stopped
+    b = PendulumBackend(TankGeometry(4.0, 1.52, 1.76), WATER, 0.5)
+    b.initialize(braking(0.0))
+    heave = TankMotion(time_s=0.01, acceleration_mps2=np.array([0.0, 0.0, 8.0 * G]),
+                       gravity_mps2=np.array([0.0, 0.0, -G]))
+    loads = b.advance(heave, 0.01)
+    assert np.linalg.norm(loads.force_N) == pytest.approx(9.0 * G * b.liquid_mass_kg, rel=1e-9)
+    with pytest.raises(FluidBackendError, match="over 10 times its weight, at t = 0.030 s") as exc:
+        b.advance(TankMotion(time_s=0.02, acceleration_mps2=np.array([0.0, 0.0, 14.0 * G]),
+                             gravity_mps2=np.array([0.0, 0.0, -G])), 0.01)
+    assert "range" not in str(exc.value)   # it never left the range
+
+
+def test_the_coupled_tanker_braked_past_the_models_range_stops_with_a_named_error():
+    """tanker-5axle half full of water, 12000 N m per wheel: the coupled run goes unstable about 0.25 s after
+    the slosh leaves the model's range (measured 1.31 s, the error at 1.56 s); it stops with the pendulum's
+    error, not the solver's, and keeps the run up to then."""
+    from tanksim.errors import SimulationError
+    from tanksim.sim.manoeuvre import Manoeuvre
+    from tanksim.sim.simulation import Simulation, SimulationConfig
+
+    cfg = SimulationConfig(vehicle="tanker-5axle", backend="pendulum", fill_ratio=0.5, dt_s=3e-3,
+                           manoeuvre=Manoeuvre.straight_braking(12000.0, 0.5), max_time_s=5.0)
+    with pytest.raises(SimulationError) as exc:
+        Simulation(cfg).run()
+    text = str(exc.value)
+    assert "over 10 times its weight" in text and "left the linear model's range at t = 1.3" in text, text
+    assert exc.value.result is not None and exc.value.result["t_s"][-1] > 1.4
