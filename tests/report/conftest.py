@@ -7,21 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from tanksim.report.studies import QUICK_GRID, Case
-from tanksim.sim.simulation import Simulation
-
-SETTLE_S = 12.0
-VOF_GRID = QUICK_GRID
-
-
-def braking_case(backend, moment_Nm=5000.0, fill_ratio=0.5, settle_s=SETTLE_S, dt_s=3e-3, vehicle="semitrailer"):
-    options = (("grid", VOF_GRID),) if backend == "vof" else ()
-    return Case(vehicle, backend, float(moment_Nm), float(fill_ratio), float(dt_s), float(settle_s), options)
-
-
-def run_case(case):
-    sim = Simulation(case.config())
-    return sim, sim.run()
+from report_cases import braking_case, run_case
 
 
 @pytest.fixture(scope="session")

@@ -13,7 +13,7 @@ from tanksim.fluid import STANDARD_GRAVITY_MPS2
 from tanksim.report.paper import run_metrics
 from tanksim.report.slosh_metrics import first_mode_mass_kg, omega_theory_radps
 
-from conftest import braking_case
+from report_cases import braking_case
 
 pytestmark = pytest.mark.slow
 

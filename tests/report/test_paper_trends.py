@@ -18,7 +18,7 @@ from tanksim.report.paper import run_metrics
 from tanksim.report.report_md import MIN_DECREMENT
 from tanksim.report.slosh_metrics import after_stop_window, first_mode_mass_kg, half_cycle_amplitudes
 
-from conftest import braking_case, run_case
+from report_cases import braking_case, run_case
 
 
 def metrics_of(case, sim, result):

@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import SMALL_SPEC, STARTUP_TIMEOUT_S, assert_same_runs
+from sweep_support import SMALL_SPEC, STARTUP_TIMEOUT_S, assert_same_runs
 
 from tanksim.cli.main import main
 

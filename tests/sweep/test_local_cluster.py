@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 
-from conftest import SMALL_SPEC, assert_same_runs
+from sweep_support import SMALL_SPEC, assert_same_runs
 
 from tanksim.sweep import run_sweep
 from tanksim.sweep.runner import sweep

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from conftest import assert_same_runs
+from sweep_support import assert_same_runs
 
 from tanksim.plugins import get_plugin_manager
 from tanksim.report.backends import BackendTraits
