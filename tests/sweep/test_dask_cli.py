@@ -46,11 +46,11 @@ def test_sweep_on_a_cluster_started_from_the_command_line(dask_cli_cluster, seri
 
 
 RESUME_SPEC = {"base": {"t_end": 12.0, "dt": 0.003},
-               "axes": {"backend": ["rigid", "pendulum"], "fill": [0.2, 0.4, 0.6, 0.8]}}
-"""Eight cases of 12 s simulated each (about 1 s of wall time each since the fused vehicle step; 3 s let an
-idle machine finish all eight before the interrupt landed): long enough to interrupt the sweep while cases
-remain."""
-N_RESUME = 8
+               "axes": {"backend": ["rigid", "pendulum"], "fill": [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]}}
+"""Fourteen cases of 12 s simulated each (about 1 s of wall time each since the fused vehicle step): the
+interrupt lands while cases remain even if this test's process is starved for several seconds between
+seeing the first result and sending it (with eight, a starved run once saw all of them finish first)."""
+N_RESUME = 14
 
 
 def run_cli(*args, **kw):
