@@ -33,9 +33,12 @@ own null space (the right-hand side and the preconditioned residuals are kept at
 each compartment's open cells), and the coarsest matrix gets one pin per connected part and a
 unit diagonal on every empty row.
 
-The solve starts from the previous pressure and stops at a relative residual
-``rtol`` (default 1e-11 of |b|), so the projected velocity is divergence-free to
-about the same relative level as with the direct solve.
+The solve starts from the previous pressure and stops at a relative residual ``rtol`` of |b|:
+by default 1e-11 on a 2-D grid (:data:`RTOL_2D`; the projected velocity divergence-free to about
+the same relative level as with the direct solve) and 1e-9 on a 3-D grid (:data:`RTOL_3D`): on the
+64x24x28 benchmark case 17.6 instead of 21.5 iterations per step, and the peak and mean force over
+2 s, 44428.3 N and 29921.724 N, and the volume error (1e-13) the same as at 1e-11 to the digits printed
+(``plugins/vof/tests/test_vof_mg_fast.py`` checks the divergence and the loads against a 1e-11 run).
 
 Implementation: the level hierarchy lives in flat buffers and each solve is three numba
 calls (:mod:`tanksim_vof.mgkernels`: the coefficients of every level, the coarsest
@@ -53,12 +56,17 @@ import numpy as np
 import scipy.linalg
 
 from tanksim.fluid.contract import FluidBackendError
+from tanksim.validation import require_in_range
 
 from . import mgkernels as K
 from .mgkernels import (apply_operator, coarsen_coefficients, cg_update, dot, fine_coefficients, gauss_seidel,
                         inverse_diagonal, prolong_add, restrict_residual)
 
 COARSEST_CELLS = 128
+RTOL_2D = 1e-11
+"""Default relative residual of a 2-D grid's solve (one axis of one cell)."""
+RTOL_3D = 1e-9
+"""Default relative residual of a 3-D grid's solve: each decade of rtol costs ~2 of ~20 iterations there."""
 
 
 class _Level:
@@ -87,15 +95,21 @@ def _hierarchy(shape):
 class MultigridPCG:
     """MG-preconditioned CG for one grid shape; ``solve(rho, b, x0)`` per step.
 
+    ``rtol``: the relative residual |b - A x| / |b| at which a solve stops (None: :data:`RTOL_2D` or
+    :data:`RTOL_3D` by the grid's dimension).
+
     ``fused=True`` (default) runs each solve in three numba calls (:mod:`tanksim_vof.mgkernels`:
     coefficients, coarsest band Cholesky, every PCG iteration); ``fused=False`` drives the same
     V-cycle level by level from Python with a dense coarsest Cholesky (the reference, for comparison).
     """
 
-    def __init__(self, shape, spacing, rtol=1e-11, max_iter=200, sweeps=1, omega=1.8, geometry=None, fused=True):
+    def __init__(self, shape, spacing, rtol=None, max_iter=200, sweeps=1, omega=1.8, geometry=None, fused=True):
         self.sweeps = int(sweeps)
         self.omega = float(omega)
         self.h = np.asarray(spacing, dtype=float)
+        if rtol is None:
+            rtol = RTOL_2D if min(shape) == 1 else RTOL_3D
+        require_in_range("rtol", rtol, 1e-16, 1e-3)
         self.rtol = float(rtol)
         self.max_iter = int(max_iter)
         self.fused = bool(fused)
