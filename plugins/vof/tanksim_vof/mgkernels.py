@@ -417,6 +417,37 @@ def operator_fast(tx, ty, tz, x, out):
                 out[i, j, k] = s
 
 @njit(cache=True)
+def operator_dot(tx, ty, tz, x, out):
+    """out = A x (:func:`operator_fast`, the same values) and returns x . out in the same pass: one
+    partial sum per line (i, j) in ascending k, the line sums added in index order (a fixed order; the
+    lines' add chains overlap), which saves CG's separate pass for d . A d."""
+    nx, ny, nz = x.shape
+    total = 0.0
+    for i in range(nx):
+        for j in range(ny):
+            line = 0.0
+            for k in range(nz):
+                xc = x[i, j, k]
+                s = 0.0
+                if i < nx - 1:
+                    s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
+                if i > 0:
+                    s += tx[i, j, k] * (xc - x[i - 1, j, k])
+                if j < ny - 1:
+                    s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
+                if j > 0:
+                    s += ty[i, j, k] * (xc - x[i, j - 1, k])
+                if k < nz - 1:
+                    s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
+                if k > 0:
+                    s += tz[i, j, k] * (xc - x[i, j, k - 1])
+                out[i, j, k] = s
+                line += xc * s
+            total += line
+    return total
+
+
+@njit(cache=True)
 def gs_backward(tx, ty, tz, dinv, b, x, tmp):
     """The backward sweep of :func:`gs_sweep`, each line in two passes: the terms of the other lines and
     of x[k - 1] gathered in ascending k into tmp (nz), then the recurrence x_k = a_k + c_k x_{k+1} in
@@ -686,8 +717,7 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     d[:] = z
     df, zf = d.ravel(), z.ravel()
     for it in range(1, max_iter + 1):
-        operator_fast(tx, ty, tz, d, q)
-        alpha = rz / dot(d, q)
+        alpha = rz / operator_dot(tx, ty, tz, d, q)
         if cg_update(x, r, d, q, alpha) <= tol * tol:
             return it
         vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z)

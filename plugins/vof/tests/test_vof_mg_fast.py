@@ -86,3 +86,15 @@ def test_3d_default_tolerance_keeps_the_projection_divergence_free():
     assert worst < 1e-10
     assert verr < 1e-12
     assert np.abs(loads - ref).max() < 1e-9 * np.abs(ref).max()
+
+
+def test_operator_with_its_dot_equals_operator_then_dot():
+    """operator_dot's A x is operator_fast's bit for bit; its x . A x (line sums) the sum to n eps."""
+    shape = (7, 5, 9)
+    rng, tx, ty, tz, _ = _level(shape, 2)
+    x = rng.standard_normal(shape)
+    ref, out = np.zeros(shape), np.zeros(shape)
+    K.operator_fast(tx, ty, tz, x, ref)
+    xq = K.operator_dot(tx, ty, tz, x, out)
+    assert np.array_equal(out, ref)
+    assert abs(xq - math.fsum((x * ref).ravel())) <= x.size * 2.3e-16 * np.abs(x * ref).sum()
