@@ -105,7 +105,7 @@ class VofBackend(FluidBackend):
     solver : ``"mgcg"`` (default), ``"exact"`` or ``"split"`` (not with cut cells)
         Pressure solver (:mod:`tanksim_vof.pressure`): ``mgcg`` and ``exact`` are the
         same variable-density projection, solved by multigrid-preconditioned CG
-        (:mod:`tanksim_vof.multigrid`, relative residual 1e-11, ~15 iterations and
+        (:mod:`tanksim_vof.multigrid`, relative residual 1e-11 in 2-D, 1e-9 in 3-D; ~15 iterations and
         ~4 ms on 128x56; 3-D figures in ``benchmarks/bench_vof.py``) or by a sparse LU
         per step (~10 ms on 128x56, but ~2 s per step on 64x24x28); ``split`` is the
         Dodd-Ferrante split with

@@ -215,7 +215,7 @@ class ExactProjection(_Projection):
 
     ``method="lu"`` (option ``solver="exact"``) factorises; ``method="mgcg"`` (option
     ``solver="mgcg"``, the 2-D default) uses the multigrid-preconditioned CG of
-    :mod:`tanksim_vof.multigrid` on the same system (relative residual 1e-11,
+    :mod:`tanksim_vof.multigrid` on the same system (relative residual 1e-11 in 2-D, 1e-9 in 3-D,
     started from the previous pressure; ~4x faster on 128x56). The
     five/seven-point matrix has face coefficients 1/rho_f, rho_f = (rho_L + rho_R)/2,
     and changes with the interface every step. Because every interface face changes
