@@ -8,10 +8,8 @@ the whole hierarchy lives in flat buffers (``TX``, ``TY``, ``TZ`` face coefficie
 with shape ``shp[l]`` and coarsening ratio ``rat[l]`` to level l + 1, so that one call sets up the
 coefficients (:func:`setup_coefficients`), one factorises the coarsest level (:func:`factor_coarse`,
 a band Cholesky in lexicographic order, half-bandwidth ny nz) and one runs every PCG iteration
-(:func:`pcg_solve`) with no Python in between and no allocation. Every sum runs in one thread in a
-fixed order (the reductions over a level in :data:`LANES` partial sums, ~1.5x faster than one chain of
-adds; the rest in index order): the results do not depend on the thread count or the CPU and are
-bit-identical run to run.
+(:func:`pcg_solve`) with no Python in between and no allocation. Every sum runs in one thread in
+index order: the results do not depend on the thread count and are bit-identical run to run.
 """
 
 from __future__ import annotations
@@ -150,140 +148,32 @@ def gauss_seidel(tx, ty, tz, dinv, b, x, backward):
                     _gs_cell(tx, ty, tz, dinv, b, x, i, j, k)
 
 
-LANES = 8
-"""Partial sums per reduction: element n goes to sum n % LANES, combined pairwise in a fixed order, so a
-reduction is deterministic and independent of the thread count and CPU, and its add chains run in parallel."""
-
-
-@njit(cache=True)
-def lane_sum(af):
-    """sum(af) of a flat array in LANES partial sums (see :data:`LANES`)."""
-    n = af.shape[0]
-    top = n - n % 8
-    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = 0.0
-    for i in range(0, top, 8):
-        s0 += af[i]
-        s1 += af[i + 1]
-        s2 += af[i + 2]
-        s3 += af[i + 3]
-        s4 += af[i + 4]
-        s5 += af[i + 5]
-        s6 += af[i + 6]
-        s7 += af[i + 7]
-    if top < n:  # the tail: lane n - top
-        s0 += af[top]
-    if top + 1 < n:
-        s1 += af[top + 1]
-    if top + 2 < n:
-        s2 += af[top + 2]
-    if top + 3 < n:
-        s3 += af[top + 3]
-    if top + 4 < n:
-        s4 += af[top + 4]
-    if top + 5 < n:
-        s5 += af[top + 5]
-    if top + 6 < n:
-        s6 += af[top + 6]
-    return ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
-
-
 @njit(cache=True)
 def dot(a, b):
-    """sum(a * b) over two C-contiguous arrays of one shape, in one thread in LANES partial sums. Not BLAS:
+    """sum(a * b) over two C-contiguous arrays of one shape, in one thread in index order. Not BLAS:
     its dot products run threaded above ~1e4 elements (every 3-D grid), which on a busy machine
     spins (a 64x24x28 step measured 10x slower) and makes the sum depend on the thread count."""
     af = a.ravel()
     bf = b.ravel()
-    n = af.shape[0]
-    top = n - n % 8
-    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = 0.0
-    for i in range(0, top, 8):
-        s0 += af[i] * bf[i]
-        s1 += af[i + 1] * bf[i + 1]
-        s2 += af[i + 2] * bf[i + 2]
-        s3 += af[i + 3] * bf[i + 3]
-        s4 += af[i + 4] * bf[i + 4]
-        s5 += af[i + 5] * bf[i + 5]
-        s6 += af[i + 6] * bf[i + 6]
-        s7 += af[i + 7] * bf[i + 7]
-    if top < n:
-        s0 += af[top] * bf[top]
-    if top + 1 < n:
-        s1 += af[top + 1] * bf[top + 1]
-    if top + 2 < n:
-        s2 += af[top + 2] * bf[top + 2]
-    if top + 3 < n:
-        s3 += af[top + 3] * bf[top + 3]
-    if top + 4 < n:
-        s4 += af[top + 4] * bf[top + 4]
-    if top + 5 < n:
-        s5 += af[top + 5] * bf[top + 5]
-    if top + 6 < n:
-        s6 += af[top + 6] * bf[top + 6]
-    return ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
+    s = 0.0
+    for n in range(af.shape[0]):
+        s += af[n] * bf[n]
+    return s
 
 
 @njit(cache=True)
 def cg_update(x, r, d, q, alpha):
-    """x += alpha d, r -= alpha q; returns |r|^2 (in LANES partial sums, as :func:`dot`)."""
+    """x += alpha d, r -= alpha q; returns |r|^2."""
     xf = x.ravel()
     rf = r.ravel()
     df = d.ravel()
     qf = q.ravel()
-    n = xf.shape[0]
-    top = n - n % 8
-    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = 0.0
-    for i in range(0, top, 8):
-        xf[i] += alpha * df[i]
-        r0 = rf[i] - alpha * qf[i]
-        rf[i] = r0
-        s0 += r0 * r0
-        xf[i + 1] += alpha * df[i + 1]
-        r1 = rf[i + 1] - alpha * qf[i + 1]
-        rf[i + 1] = r1
-        s1 += r1 * r1
-        xf[i + 2] += alpha * df[i + 2]
-        r2 = rf[i + 2] - alpha * qf[i + 2]
-        rf[i + 2] = r2
-        s2 += r2 * r2
-        xf[i + 3] += alpha * df[i + 3]
-        r3 = rf[i + 3] - alpha * qf[i + 3]
-        rf[i + 3] = r3
-        s3 += r3 * r3
-        xf[i + 4] += alpha * df[i + 4]
-        r4 = rf[i + 4] - alpha * qf[i + 4]
-        rf[i + 4] = r4
-        s4 += r4 * r4
-        xf[i + 5] += alpha * df[i + 5]
-        r5 = rf[i + 5] - alpha * qf[i + 5]
-        rf[i + 5] = r5
-        s5 += r5 * r5
-        xf[i + 6] += alpha * df[i + 6]
-        r6 = rf[i + 6] - alpha * qf[i + 6]
-        rf[i + 6] = r6
-        s6 += r6 * r6
-        xf[i + 7] += alpha * df[i + 7]
-        r7 = rf[i + 7] - alpha * qf[i + 7]
-        rf[i + 7] = r7
-        s7 += r7 * r7
-    for i in range(top, n):
-        xf[i] += alpha * df[i]
-        rf[i] -= alpha * qf[i]
-    if top < n:
-        s0 += rf[top] * rf[top]
-    if top + 1 < n:
-        s1 += rf[top + 1] * rf[top + 1]
-    if top + 2 < n:
-        s2 += rf[top + 2] * rf[top + 2]
-    if top + 3 < n:
-        s3 += rf[top + 3] * rf[top + 3]
-    if top + 4 < n:
-        s4 += rf[top + 4] * rf[top + 4]
-    if top + 5 < n:
-        s5 += rf[top + 5] * rf[top + 5]
-    if top + 6 < n:
-        s6 += rf[top + 6] * rf[top + 6]
-    return ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
+    s = 0.0
+    for n in range(xf.shape[0]):
+        xf[n] += alpha * df[n]
+        rf[n] -= alpha * qf[n]
+        s += rf[n] * rf[n]
+    return s
 
 
 @njit(cache=True)
@@ -415,37 +305,6 @@ def operator_fast(tx, ty, tz, x, out):
                 if k > 0:
                     s += tz[i, j, k] * (xc - x[i, j, k - 1])
                 out[i, j, k] = s
-
-@njit(cache=True)
-def operator_dot(tx, ty, tz, x, out):
-    """out = A x (:func:`operator_fast`, the same values) and returns x . out in the same pass: one
-    partial sum per line (i, j) in ascending k, the line sums added in index order (a fixed order; the
-    lines' add chains overlap), which saves CG's separate pass for d . A d."""
-    nx, ny, nz = x.shape
-    total = 0.0
-    for i in range(nx):
-        for j in range(ny):
-            line = 0.0
-            for k in range(nz):
-                xc = x[i, j, k]
-                s = 0.0
-                if i < nx - 1:
-                    s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
-                if i > 0:
-                    s += tx[i, j, k] * (xc - x[i - 1, j, k])
-                if j < ny - 1:
-                    s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
-                if j > 0:
-                    s += ty[i, j, k] * (xc - x[i, j - 1, k])
-                if k < nz - 1:
-                    s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
-                if k > 0:
-                    s += tz[i, j, k] * (xc - x[i, j, k - 1])
-                out[i, j, k] = s
-                line += xc * s
-            total += line
-    return total
-
 
 @njit(cache=True)
 def gs_backward(tx, ty, tz, dinv, b, x, tmp):
@@ -633,7 +492,10 @@ def deflate(rf, label, count, sums):
     """Remove the null space from rf (flat) in place: the mean over each part's cells (label >= 0);
     label -1: rf = 0; label empty (no cut cells): the mean over every cell."""
     if label.shape[0] == 0:  # no cut cells: one part, every cell
-        m = lane_sum(rf) / rf.shape[0]
+        s = 0.0
+        for n in range(rf.shape[0]):
+            s += rf[n]
+        m = s / rf.shape[0]
         for n in range(rf.shape[0]):
             rf[n] -= m
         return
@@ -651,14 +513,23 @@ def deflate(rf, label, count, sums):
 
 @njit(cache=True)
 def deflate_dot(zf, rf, label, count, sums):
-    """:func:`deflate` on zf, then returns rf . zf (flat; :func:`dot`)."""
+    """:func:`deflate` on zf, then returns rf . zf (flat; in index order), the dot fused into the
+    subtraction's pass when there are no cut cells."""
     if label.shape[0] != 0:
         deflate(zf, label, count, sums)
-        return dot(rf, zf)
-    m = lane_sum(zf) / zf.shape[0]
+        s = 0.0
+        for n in range(zf.shape[0]):
+            s += rf[n] * zf[n]
+        return s
+    m = 0.0
+    for n in range(zf.shape[0]):
+        m += zf[n]
+    m /= zf.shape[0]
+    s = 0.0
     for n in range(zf.shape[0]):
         zf[n] -= m
-    return dot(rf, zf)
+        s += rf[n] * zf[n]
+    return s
 
 
 @njit(cache=True)
@@ -717,7 +588,8 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     d[:] = z
     df, zf = d.ravel(), z.ravel()
     for it in range(1, max_iter + 1):
-        alpha = rz / operator_dot(tx, ty, tz, d, q)
+        operator_fast(tx, ty, tz, d, q)
+        alpha = rz / dot(d, q)
         if cg_update(x, r, d, q, alpha) <= tol * tol:
             return it
         vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z)

@@ -38,7 +38,7 @@ by default 1e-11 on a 2-D grid (:data:`RTOL_2D`; the projected velocity divergen
 the same relative level as with the direct solve) and 1e-9 on a 3-D grid (:data:`RTOL_3D`): on the
 64x24x28 benchmark case 17.6 instead of 21.5 iterations per step, and the peak and mean force over
 2 s, 44428.3 N and 29921.724 N, and the volume error (1e-13) the same as at 1e-11 to the digits printed
-(``plugins/vof/tests/test_vof_mg_fast.py`` checks the divergence and the loads against a 1e-11 run).
+(``plugins/vof/tests/test_vof_mg_tolerance.py`` checks the divergence and the loads against a 1e-11 run).
 
 Implementation: the level hierarchy lives in flat buffers and each solve is three numba
 calls (:mod:`tanksim_vof.mgkernels`: the coefficients of every level, the coarsest

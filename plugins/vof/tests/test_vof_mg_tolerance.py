@@ -1,46 +1,8 @@
-"""The multigrid's fused kernels keep their promises: the reductions sum in a fixed lane order."""
-
-import math
+"""The multigrid PCG's default tolerance by dimension: 1e-11 on 2-D grids, 1e-9 on 3-D grids, where the
+projected velocity stays divergence-free to the level the volume and the loads need."""
 
 import numpy as np
 import pytest
-
-from tanksim_vof import mgkernels as K
-
-
-def _level(shape, seed):
-    rng = np.random.default_rng(seed)
-    nx, ny, nz = shape
-    tx, ty, tz = (rng.uniform(0.1, 2.0, size=s) for s in ((nx + 1, ny, nz), (nx, ny + 1, nz), (nx, ny, nz + 1)))
-    tx[0], tx[-1], ty[:, 0], ty[:, -1], tz[..., 0], tz[..., -1] = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0   # walls
-    dinv = np.zeros(shape)
-    K.inverse_diagonal(tx, ty, tz, dinv)
-    return rng, tx, ty, tz, dinv
-
-
-def _lane_reference(terms):
-    """The documented order: term n into partial sum n % LANES (in index order), then pairwise."""
-    acc = [0.0] * K.LANES
-    for n, t in enumerate(terms):
-        acc[n % K.LANES] += float(t)
-    return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
-
-
-@pytest.mark.parametrize("n", [1, 7, 8, 61, 1003])
-def test_reductions_sum_in_the_documented_lane_order(n):
-    rng = np.random.default_rng(n)
-    a, b = rng.standard_normal(n), rng.standard_normal(n)
-    assert K.dot(a, b) == _lane_reference(a * b)
-    assert K.lane_sum(a) == _lane_reference(a)
-    # and the value is the sum: to n eps of sum |a b| (the bound of any summation order)
-    assert abs(K.dot(a, b) - math.fsum(a * b)) <= n * 2.3e-16 * np.abs(a * b).sum()
-    x, r, d, q = (rng.standard_normal(n) for _ in range(4))
-    rn = r - 0.3 * q
-    assert K.cg_update(x, r, d, q, 0.3) == _lane_reference(rn * rn)
-    z = rng.standard_normal(n)
-    zm = z - _lane_reference(z) / n
-    assert K.deflate_dot(z, r, np.zeros(0, dtype=np.int64), np.ones(1), np.zeros(1)) == _lane_reference(r * zm)
-    assert np.array_equal(z, zm)
 
 
 def _decelerating_run(grid, rtol=None, t_end_s=0.5):
@@ -86,15 +48,3 @@ def test_3d_default_tolerance_keeps_the_projection_divergence_free():
     assert worst < 1e-10
     assert verr < 1e-12
     assert np.abs(loads - ref).max() < 1e-9 * np.abs(ref).max()
-
-
-def test_operator_with_its_dot_equals_operator_then_dot():
-    """operator_dot's A x is operator_fast's bit for bit; its x . A x (line sums) the sum to n eps."""
-    shape = (7, 5, 9)
-    rng, tx, ty, tz, _ = _level(shape, 2)
-    x = rng.standard_normal(shape)
-    ref, out = np.zeros(shape), np.zeros(shape)
-    K.operator_fast(tx, ty, tz, x, ref)
-    xq = K.operator_dot(tx, ty, tz, x, out)
-    assert np.array_equal(out, ref)
-    assert abs(xq - math.fsum((x * ref).ravel())) <= x.size * 2.3e-16 * np.abs(x * ref).sum()
