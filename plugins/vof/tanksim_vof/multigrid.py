@@ -35,10 +35,14 @@ unit diagonal on every empty row.
 
 The solve starts from the previous pressure and stops at a relative residual ``rtol`` of |b|:
 by default 1e-11 on a 2-D grid (:data:`RTOL_2D`; the projected velocity divergence-free to about
-the same relative level as with the direct solve) and 1e-9 on a 3-D grid (:data:`RTOL_3D`): on the
-64x24x28 benchmark case 17.6 instead of 21.5 iterations per step, and the peak and mean force over
-2 s, 44428.3 N and 29921.724 N, and the volume error (1e-13) the same as at 1e-11 to the digits printed
-(``plugins/vof/tests/test_vof_mg_tolerance.py`` checks the divergence and the loads against a 1e-11 run).
+the same relative level as with the direct solve) and 1e-9 on a 3-D grid, box or cut cells
+(:data:`RTOL_3D`). On the 64x24x28 benchmark case (``benchmarks/bench_vof.py``) 1e-9 takes 17.6
+instead of 21.5 iterations per step; the peak and mean force over 2 s agree with the 1e-11 run to
+7e-13 and 2e-13 relative and the volume error is 1.4e-13 (4.4e-13 at 1e-11);
+``plugins/vof/tests/test_vof_mg_tolerance.py`` checks the divergence, the volume and the loads
+against a 1e-11 run. 2-D grids keep 1e-11 and so their results: the 128x56 x-z case's violent late
+phase amplifies any round-off change of the solve (eight-lane partial sums in the dot products alone
+took it from 4080 to 4886 steps and moved its mean force by 2e-4).
 
 Implementation: the level hierarchy lives in flat buffers and each solve is three numba
 calls (:mod:`tanksim_vof.mgkernels`: the coefficients of every level, the coarsest
