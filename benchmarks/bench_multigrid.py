@@ -28,6 +28,11 @@ Measured on the shared 2-core machine (load average ~6, other benchmarks running
 
 (wall seconds 68.4 / 51.4 and 79.7 / 40.9: under that load about twice the CPU seconds). The
 per-iteration ratio varied between runs under load (128x56: 2.5-3.6, 64x24x28: 1.6-2.4).
+
+These figures are at the relative residual 1e-11 on either grid, the default then; 3-D grids now default
+to 1e-9 (``tanksim_vof.multigrid.RTOL_3D``): 64x24x28 17.1 instead of 21.1 iterations per captured solve
+(the case's first 1 s; the whole 2 s run 17.6 instead of 21.5 per step), the time per iteration
+unchanged.
 """
 
 from __future__ import annotations

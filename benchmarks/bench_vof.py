@@ -73,6 +73,48 @@ same process on a quiet stretch (best of 15 batches, load ~3): predictor 0.12 ms
 non-projection part of a 128x56 step adds up to ~0.6 ms with _stable_dt (0.02 ms) and advance's rest
 (an estimate from these parts, not a whole run on an idle machine).
 
+The 3-D exact projection with the multigrid's 3-D default tolerance, relative residual 1e-9 instead of
+1e-11 (``tanksim_vof.multigrid.RTOL_3D``; 2-D grids keep 1e-11 and their results bit for bit), the table
+above re-run (``--repeat 3``, load average 0.8-1.5, other benchmarks running beside it; the 2-D rows the
+same steps, iterations and forces as above):
+
+    tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
+     box     128x56    xz   mgcg    8.0    11.98   4080     2.94   2.442e+06     1.50   16.6     44596   10008.8   6.6e-14
+     box   64x24x28   3-D   mgcg    2.0    11.15    517    21.57   1.994e+06     5.58   17.6     44428   29921.7   1.4e-13
+     box   64x24x28   3-D  split    2.0     7.54    890     8.47   5.078e+06     3.77    nan    100121   30951.6   4.4e-13
+
+Before (commit 4fa1f75) and after, the 3-D mgcg case run alternately in one session (one process at a
+time, load average 1.4-2.5 from other jobs; CPU s measured in rounds 4-6):
+
+    round                  1      2      3      4      5      6      median
+    before, wall s     13.24  14.11  13.26  13.59  12.23  12.73       13.25
+    after, wall s      12.61  10.39  11.72  10.15   9.61  11.52       10.96   ratio 1.21
+    before, CPU s                           13.49  12.19  12.68       12.68
+    after, CPU s                            10.10   9.62  11.45       10.10   ratio 1.26
+
+and ``--profile 64x24x28 --sim 2`` alternately (two rounds, load 1.2-1.3): projection 17.79 / 15.75 ->
+13.23 / 12.56 ms per step (1.3x; 21.5 -> 17.6 PCG iterations), the whole step 26.9 / 23.6 -> 21.0 / 19.9 ms
+(1.2x). Peak and mean force 44428.27344623 N and 29921.72368219 N against 44428.27344620 N and
+29921.72368220 N before (7e-13 and 2e-13 relative), volume error 1.4e-13 (4.4e-13 before). From 11.97 s
+quiet that is ~9.9 s: the aim of 8 s is not reached. What was tried beside it and did not pay, measured on
+64x24x28 systems captured from this case:
+
+- start values: the previous pressure leaves a residual of 1.0-1.2 |b| mid-run (the face coefficients at
+  the moving interface change by up to the density ratio, and the air's 830x larger ones amplify the
+  stale pressure there), so a linear extrapolation from the last two pressures (20.95 vs 20.97 iterations
+  at 1e-11) and a column-wise rescaling of the previous pressure to the new face densities (19.3 vs 17.1
+  at 1e-9) do not help;
+- the smoother: omega 1.7 instead of 1.8, 16.6 vs 17.1 iterations (3 %); two sweeps 12.2 vs 21 iterations
+  but ~1.2x the time per solve; damped Jacobi (two sweeps each side, weight 0.8, omega 1.5) on the fine
+  level: 17.3 iterations, as many as Gauss-Seidel, and vectorisable and parallel, but only cheaper once
+  the operator loop vectorises, which numba does not do for these loops (branch-free and flat-index
+  variants measured no faster);
+- the kernels: a two-line wavefront forward sweep (bit-identical), the prolongation fused into the
+  backward sweep (slower: its gather pass stops vectorising), eight-lane partial sums in the dot products
+  and d . A d fused into the operator (~5 % per iteration, but they move 2-D results: the 128x56 case took
+  4886 steps instead of 4080 and 14.3 s), reverted; the momentum transport (9 sweeps per step, ~0.19 ms
+  each) with hoisted bounds and unconditional loads: the same time.
+
 The 3-D exact projection's peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split solver's
 carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load and 3.6x
 in the run above (loads swinging; the split's 2.5 ms steps have no pressure iterations).
