@@ -115,6 +115,9 @@ class MultigridPCG:
             rtol = RTOL_2D if min(shape) == 1 else RTOL_3D
         require_in_range("rtol", rtol, 1e-16, 1e-3)
         self.rtol = float(rtol)
+        #: the fused 3-D solve's reductions in eight partial sums (:func:`tanksim_vof.mgkernels.dot8`); 2-D
+        #: grids keep index order, so their results stay bit for bit as they were
+        self.lanes = min(shape) > 1
         self.max_iter = int(max_iter)
         self.fused = bool(fused)
         shapes, ratios = _hierarchy(shape)
@@ -254,7 +257,7 @@ class MultigridPCG:
         K.factor_coarse(self._shp, self._of, T[0], T[1], T[2], self._pins, self._empty, self._lb)
         it = K.pcg_solve(self._shp, self._rat, self._of, self._oc, T[0], T[1], T[2], self._DINV, self._B, self._X,
                          self._lb, self._label, self._count, self._sums, self.omega, self.sweeps, self._tmp, b, x,
-                         self._r, self._z, self._q, self._d, self.rtol, self.max_iter)
+                         self._r, self._z, self._q, self._d, self.rtol, self.max_iter, self.lanes)
         if it < 0:
             self._fail(b)
         self.iterations = it
