@@ -92,11 +92,19 @@ time, load average 1.4-2.5 from other jobs; CPU s measured in rounds 4-6):
     before, CPU s                           13.49  12.19  12.68       12.68
     after, CPU s                            10.10   9.62  11.45       10.10   ratio 1.26
 
-and ``--profile 64x24x28 --sim 2`` alternately (two rounds, load 1.2-1.3): projection 17.79 / 15.75 ->
+(the tolerance alone, commit 882c56d). With the 3-D solve's eight-lane reductions as well, alternately again
+under a heavier load (3.9-4.4; CPU s, the wall seconds 1.5-2.4x those): before 13.69 11.51 11.35, after 9.62
+10.83 10.18 (medians 11.51 and 10.18, ratio 1.13); the captured solves alone at the same tolerance 1e-9,
+index-order vs eight-lane reductions: 1.04-1.07x. The same forces and volume error to all digits printed
+as with the tolerance alone. On this shared machine the ratio of two such runs swings between 1.05 and 1.42
+with the other jobs: the median over these 9 pairs is 1.13. The full table under load 5 (not quoted) gave the
+2-D rows the same steps, forces and volume errors as before to every digit.
+
+``--profile 64x24x28 --sim 2`` alternately (the tolerance alone, two rounds, load 1.2-1.3): projection 17.79 / 15.75 ->
 13.23 / 12.56 ms per step (1.3x; 21.5 -> 17.6 PCG iterations), the whole step 26.9 / 23.6 -> 21.0 / 19.9 ms
 (1.2x). Peak and mean force 44428.27344623 N and 29921.72368219 N against 44428.27344620 N and
 29921.72368220 N before (7e-13 and 2e-13 relative), volume error 1.4e-13 (4.4e-13 before). From 11.97 s
-quiet that is ~9.9 s: the aim of 8 s is not reached. What was tried beside it and did not pay, measured on
+quiet that is ~10-10.6 s: the aim of 8 s is not reached. What was tried beside it and did not pay, measured on
 64x24x28 systems captured from this case:
 
 - start values: the previous pressure leaves a residual of 1.0-1.2 |b| mid-run (the face coefficients at
@@ -110,10 +118,11 @@ quiet that is ~9.9 s: the aim of 8 s is not reached. What was tried beside it an
   the operator loop vectorises, which numba does not do for these loops (branch-free and flat-index
   variants measured no faster);
 - the kernels: a two-line wavefront forward sweep (bit-identical), the prolongation fused into the
-  backward sweep (slower: its gather pass stops vectorising), eight-lane partial sums in the dot products
-  and d . A d fused into the operator (~5 % per iteration, but they move 2-D results: the 128x56 case took
-  4886 steps instead of 4080 and 14.3 s), reverted; the momentum transport (9 sweeps per step, ~0.19 ms
-  each) with hoisted bounds and unconditional loads: the same time.
+  backward sweep (slower: its gather pass stops vectorising), the momentum transport (9 sweeps per step,
+  ~0.19 ms each) with hoisted bounds and unconditional loads: the same time. Eight-lane partial sums in
+  the dot products and d . A d in the operator's pass take 4-7 % off a 64x24x28 solve, but on 2-D grids
+  they move results (the 128x56 case's violent late phase amplifies the round-off: 4886 steps instead of
+  4080 and 14.3 s), so they run on 3-D grids only (``MultigridPCG.lanes``; the figures above).
 
 The 3-D exact projection's peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split solver's
 carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load and 3.6x
