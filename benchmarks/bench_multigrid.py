@@ -32,7 +32,7 @@ per-iteration ratio varied between runs under load (128x56: 2.5-3.6, 64x24x28: 1
 These figures are at the relative residual 1e-11 on either grid, the default then; 3-D grids now default
 to 1e-9 (``tanksim_vof.multigrid.RTOL_3D``): 64x24x28 17.1 instead of 21.1 iterations per captured solve
 (the case's first 1 s; the whole 2 s run 17.6 instead of 21.5 per step), and their iterations' reductions
-run in eight partial sums (``MultigridPCG.lanes``): 1.04-1.07x less time per solve at the same tolerance
+run in eight partial sums (``MultigridPCG.lanes``): 1.04-1.07x faster per solve at the same tolerance
 (captured systems, old and new alternately, load ~1.7).
 """
 
