@@ -75,7 +75,7 @@ non-projection part of a 128x56 step adds up to ~0.6 ms with _stable_dt (0.02 ms
 
 The 3-D exact projection with the multigrid's 3-D default tolerance, relative residual 1e-9 instead of
 1e-11 (``tanksim_vof.multigrid.RTOL_3D``; 2-D grids keep 1e-11 and their results bit for bit), the table
-above re-run (``--repeat 3``, load average 0.8-1.5, other benchmarks running beside it; the 2-D rows the
+above re-run with it alone (``--repeat 3``, load average 0.8-1.5, other benchmarks running; the 2-D rows the
 same steps, iterations and forces as above):
 
     tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
@@ -92,20 +92,28 @@ time, load average 1.4-2.5 from other jobs; CPU s measured in rounds 4-6):
     before, CPU s                           13.49  12.19  12.68       12.68
     after, CPU s                            10.10   9.62  11.45       10.10   ratio 1.26
 
-(the tolerance alone, commit 882c56d). With the 3-D solve's eight-lane reductions as well, alternately again
-under a heavier load (3.9-4.4; CPU s, the wall seconds 1.5-2.4x those): before 13.69 11.51 11.35, after 9.62
-10.83 10.18 (medians 11.51 and 10.18, ratio 1.13); the captured solves alone at the same tolerance 1e-9,
-index-order vs eight-lane reductions: 1.04-1.07x. The same forces and volume error to all digits printed
-as with the tolerance alone. On this shared machine the ratio of two such runs swings between 1.05 and 1.42
-with the other jobs: the median over these 9 pairs is 1.13. The full table under load 5 (not quoted) gave the
-2-D rows the same steps, forces and volume errors as before to every digit.
+(the tolerance alone, commit 882c56d). With the 3-D solve's eight-lane reductions as well (the code as it
+stands), alternately again, load 1.3-1.9:
 
-``--profile 64x24x28 --sim 2`` alternately (the tolerance alone, two rounds, load 1.2-1.3): projection 17.79 / 15.75 ->
-13.23 / 12.56 ms per step (1.3x; 21.5 -> 17.6 PCG iterations), the whole step 26.9 / 23.6 -> 21.0 / 19.9 ms
-(1.2x). Peak and mean force 44428.27344623 N and 29921.72368219 N against 44428.27344620 N and
-29921.72368220 N before (7e-13 and 2e-13 relative), volume error 1.4e-13 (4.4e-13 before). From 11.97 s
-quiet that is ~10-10.6 s: the aim of 8 s is not reached. What was tried beside it and did not pay, measured on
-64x24x28 systems captured from this case:
+    round                  1      2      3      median
+    before, wall s     15.25  12.69  11.54       12.69
+    after, wall s      11.52   9.79   9.72        9.79   ratio 1.30
+    before, CPU s      15.09  12.60  11.47       12.60
+    after, CPU s       11.44   9.72   9.69        9.72   ratio 1.30
+
+and three rounds earlier under load 3.9-4.4, CPU s 13.69 11.51 11.35 -> 9.62 10.83 10.18 (ratio 1.13). The
+captured solves alone at the same tolerance 1e-9, index-order vs eight-lane reductions: 1.04-1.07x. The
+same steps, forces and volume error to all digits printed as with the tolerance alone (F max 44428.27344623
+N, F mean 29921.72368219 N, volume error 1.4e-13). On this shared machine the ratio of two such runs swings
+between 1.05 and 1.42 with the other jobs. The full table under load 5 (not quoted) gave the 2-D rows the
+same steps, forces and volume errors as before to every digit.
+
+``--profile 64x24x28 --sim 2`` alternately (the tolerance alone, two rounds, load 1.2-1.3): projection
+17.79 / 15.75 -> 13.23 / 12.56 ms per step (1.3x; 21.5 -> 17.6 PCG iterations), the whole step 26.9 / 23.6
+-> 21.0 / 19.9 ms (1.2x). Peak and mean force 44428.27344623 N and 29921.72368219 N against 44428.27344620 N
+and 29921.72368220 N before (7e-13 and 2e-13 relative), volume error 1.4e-13 (4.4e-13 before). From 11.97 s
+quiet that is ~9.2 s (the ratio 1.30 of the last session): the aim of 8 s is not reached. What was tried
+beside it and did not pay, measured on 64x24x28 systems captured from this case:
 
 - start values: the previous pressure leaves a residual of 1.0-1.2 |b| mid-run (the face coefficients at
   the moving interface change by up to the density ratio, and the air's 830x larger ones amplify the
