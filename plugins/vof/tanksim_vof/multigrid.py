@@ -33,9 +33,16 @@ own null space (the right-hand side and the preconditioned residuals are kept at
 each compartment's open cells), and the coarsest matrix gets one pin per connected part and a
 unit diagonal on every empty row.
 
-The solve starts from the previous pressure and stops at a relative residual
-``rtol`` (default 1e-11 of |b|), so the projected velocity is divergence-free to
-about the same relative level as with the direct solve.
+The solve starts from the previous pressure and stops at a relative residual ``rtol`` of |b|:
+by default 1e-11 on a 2-D grid (:data:`RTOL_2D`; the projected velocity divergence-free to about
+the same relative level as with the direct solve) and 1e-9 on a 3-D grid, box or cut cells
+(:data:`RTOL_3D`). On the 64x24x28 benchmark case (``benchmarks/bench_vof.py``) 1e-9 takes 17.6
+instead of 21.5 iterations per step; the peak and mean force over 2 s agree with the 1e-11 run to
+7e-13 and 2e-13 relative and the volume error is 1.4e-13 (4.4e-13 at 1e-11);
+``plugins/vof/tests/test_vof_mg_tolerance.py`` checks the divergence, the volume and the loads
+against a 1e-11 run. 2-D grids keep 1e-11 and so their results: the 128x56 x-z case's violent late
+phase amplifies any round-off change of the solve (eight-lane partial sums in the dot products alone
+took it from 4080 to 4886 steps and moved its mean force by 2e-4).
 
 Implementation: the level hierarchy lives in flat buffers and each solve is three numba
 calls (:mod:`tanksim_vof.mgkernels`: the coefficients of every level, the coarsest
@@ -53,12 +60,17 @@ import numpy as np
 import scipy.linalg
 
 from tanksim.fluid.contract import FluidBackendError
+from tanksim.validation import require_in_range
 
 from . import mgkernels as K
 from .mgkernels import (apply_operator, coarsen_coefficients, cg_update, dot, fine_coefficients, gauss_seidel,
                         inverse_diagonal, prolong_add, restrict_residual)
 
 COARSEST_CELLS = 128
+RTOL_2D = 1e-11
+"""Default relative residual of a 2-D grid's solve (one axis of one cell)."""
+RTOL_3D = 1e-9
+"""Default relative residual of a 3-D grid's solve: each decade of rtol costs ~2 of ~20 iterations there."""
 
 
 class _Level:
@@ -87,16 +99,25 @@ def _hierarchy(shape):
 class MultigridPCG:
     """MG-preconditioned CG for one grid shape; ``solve(rho, b, x0)`` per step.
 
+    ``rtol``: the relative residual |b - A x| / |b| at which a solve stops (None: :data:`RTOL_2D` or
+    :data:`RTOL_3D` by the grid's dimension).
+
     ``fused=True`` (default) runs each solve in three numba calls (:mod:`tanksim_vof.mgkernels`:
     coefficients, coarsest band Cholesky, every PCG iteration); ``fused=False`` drives the same
     V-cycle level by level from Python with a dense coarsest Cholesky (the reference, for comparison).
     """
 
-    def __init__(self, shape, spacing, rtol=1e-11, max_iter=200, sweeps=1, omega=1.8, geometry=None, fused=True):
+    def __init__(self, shape, spacing, rtol=None, max_iter=200, sweeps=1, omega=1.8, geometry=None, fused=True):
         self.sweeps = int(sweeps)
         self.omega = float(omega)
         self.h = np.asarray(spacing, dtype=float)
+        if rtol is None:
+            rtol = RTOL_2D if min(shape) == 1 else RTOL_3D
+        require_in_range("rtol", rtol, 1e-16, 1e-3)
         self.rtol = float(rtol)
+        #: the fused 3-D solve's reductions in eight partial sums (:func:`tanksim_vof.mgkernels.dot8`); 2-D
+        #: grids keep index order, so their results stay bit for bit as they were
+        self.lanes = min(shape) > 1
         self.max_iter = int(max_iter)
         self.fused = bool(fused)
         shapes, ratios = _hierarchy(shape)
@@ -236,7 +257,7 @@ class MultigridPCG:
         K.factor_coarse(self._shp, self._of, T[0], T[1], T[2], self._pins, self._empty, self._lb)
         it = K.pcg_solve(self._shp, self._rat, self._of, self._oc, T[0], T[1], T[2], self._DINV, self._B, self._X,
                          self._lb, self._label, self._count, self._sums, self.omega, self.sweeps, self._tmp, b, x,
-                         self._r, self._z, self._q, self._d, self.rtol, self.max_iter)
+                         self._r, self._z, self._q, self._d, self.rtol, self.max_iter, self.lanes)
         if it < 0:
             self._fail(b)
         self.iterations = it
