@@ -1,0 +1,113 @@
+"""Wall time of ``tanksim paper`` (the default study) on local Dask workers, and where it goes.
+
+Runs :func:`tanksim.report.paper.run_paper` as ``tanksim paper --workers 2`` does (the default
+backends, grid and recordings) into a temporary folder and prints:
+
+- the whole call's wall time, split into the runs (the cluster's start included) and the outputs
+  (figures, data, REPORT.md);
+- the sum of the runs' own wall times (by backend), the longest run, and the lower bound of the
+  runs' part on N workers, max(sum / N, longest): how close the schedule came to it;
+- the load average before and after (the machine may be shared).
+
+``--order given`` starts the runs in the plan's order instead of longest first (the executor's
+default, :func:`tanksim.sweep.executor.longest_first`), for a before/after comparison of the
+schedule; ``--repeat`` runs the whole study several times and prints the median.
+
+    python benchmarks/bench_paper.py [--workers 2] [--order cost|given] [--quick] [--repeat 1]
+
+The kernels' numba caches are warmed first (one short run per backend in this process; the
+workers load them from disk).
+
+Measured, the two orders one after the other on the 2-core machine shared with other jobs (load
+average 1.4 -> 4.7, so the runs themselves took about 1.4x a quiet machine's time), 98 runs:
+
+    order           whole call  runs part  outputs  sum of runs  longest  bound  runs / bound
+    plan order         208.9 s    204.7 s    4.2 s      357.2 s   27.6 s  178.6 s    1.15
+    longest first      186.9 s    184.2 s    2.7 s      348.5 s   38.5 s  174.3 s    1.06
+
+Started longest first, the 96x42 run no longer ends alone: 10.5 % less wall time; what is left
+above the bound is the cluster's start and the runs' transfer.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import tempfile
+import time
+from collections import defaultdict
+
+
+def warm_up(backends) -> None:
+    """One short run per backend (numba's on-disk caches compiled before the workers load them)."""
+    from tanksim.sim.simulation import Simulation, SimulationConfig
+
+    for backend in ("rigid", *backends):
+        opts = {"grid": "16x8"} if backend == "vof" else {}
+        Simulation(SimulationConfig(backend=backend, backend_options=opts, t_end_s=0.05, dt_s=0.003)).run()
+
+
+def one_study(args) -> dict:
+    import tanksim.sweep.executor as executor
+    from tanksim.report.cases import DEFAULT_BACKENDS
+    from tanksim.report.paper import run_paper
+
+    backends = args.backends.split(",") if args.backends else list(DEFAULT_BACKENDS)
+    original = executor.longest_first
+    if args.order == "given":
+        executor.longest_first = lambda jobs: list(range(len(jobs)))
+    try:
+        with tempfile.TemporaryDirectory() as out:
+            t0 = time.perf_counter()
+            pr = run_paper(out, backends=backends, quick=args.quick, workers=args.workers, progress=False,
+                           log=lambda msg: None)
+            total = time.perf_counter() - t0
+    finally:
+        executor.longest_first = original
+    walls = defaultdict(float)
+    longest = ("", 0.0)
+    for key, m in pr.metrics.items():
+        w = float(pr.results[key].metrics.get("wall_time_s") or 0.0)
+        walls[m.get("backend")] += w
+        if w > longest[1]:
+            longest = (key, w)
+    run_sum = sum(walls.values())
+    return {"total": total, "runs": pr.wall_s, "outputs": total - pr.wall_s, "sum": run_sum, "by_backend": walls,
+            "longest": longest, "bound": max(run_sum / args.workers, longest[1]), "n": len(pr.metrics),
+            "failures": len(pr.failures)}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--order", choices=("cost", "given"), default="cost",
+                    help="start the runs longest first (cost, the default) or in the plan's order (given)")
+    ap.add_argument("--backends", default=None, help="comma-separated (default: the paper's default backends)")
+    ap.add_argument("--quick", action="store_true", help="the reduced (CI) study")
+    ap.add_argument("--repeat", type=int, default=1)
+    args = ap.parse_args(argv)
+    from tanksim.report.cases import DEFAULT_BACKENDS
+
+    warm_up(args.backends.split(",") if args.backends else DEFAULT_BACKENDS)
+    load0 = os.getloadavg()[0]
+    rows = [one_study(args) for _ in range(args.repeat)]
+    load1 = os.getloadavg()[0]
+    med = {k: statistics.median(r[k] for r in rows) for k in ("total", "runs", "outputs", "sum", "bound")}
+    last = rows[-1]
+    print(f"tanksim paper{' --quick' if args.quick else ''} on {args.workers} local worker(s), runs started "
+          f"{'longest first' if args.order == 'cost' else 'in the plan order'}; {last['n']} runs "
+          f"({last['failures']} failed), {args.repeat} repeat(s), medians; load average {load0:.1f} -> {load1:.1f}")
+    each = ", ".join(f"{r['total']:.1f}" for r in rows)
+    print(f"whole call            {med['total']:7.1f} s   (each: {each})")
+    print(f"  runs (cluster start) {med['runs']:7.1f} s")
+    print(f"  outputs              {med['outputs']:7.1f} s   (figures, data, REPORT.md)")
+    by_backend = ", ".join(f"{b} {w:.1f} s" for b, w in sorted(last["by_backend"].items()))
+    print(f"sum of the runs' walls {med['sum']:7.1f} s   ({by_backend})")
+    print(f"longest run            {last['longest'][1]:7.1f} s   ({last['longest'][0]})")
+    print(f"lower bound of the runs' part on {args.workers} workers: {med['bound']:.1f} s; "
+          f"the schedule took {med['runs'] / med['bound']:.2f}x that")
+
+
+if __name__ == "__main__":
+    main()
