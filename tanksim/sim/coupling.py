@@ -11,6 +11,9 @@ horizontal damping and the axle force and torque loads (see :mod:`tanksim.vehicl
 Each Exudyn parameter write costs about a microsecond at the solver rate, so writes that would
 not change a value are skipped: the connectors only where the wheel kernel reports a change,
 the net fluid loads only when they differ bit for bit (with rigid cargo they are exactly zero).
+The rigid backend is not called per step at all: its loads are its frozen cargo's Newton-Euler
+loads (:meth:`~tanksim.fluid.contract.RigidCargo.loads`), the very numbers the coupled step
+has already computed for the frozen part, so the step's own are taken.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import numpy as np
 from numba import njit
 
 from ..fluid.contract import FluidBackend, FluidLoads, RigidCargo, TankMotion
+from ..fluid.rigid import RigidBackend
 from ..kinematics import rigid_loads
 from ..vehicle.wheels import CONTACT
 
@@ -61,6 +65,10 @@ class FluidCoupling:
         self.loads: FluidLoads | None = None
         """The backend's latest loads (tank frame, weight included)."""
         self._applied = np.full((2, 3), np.nan)   # the net loads last set (NaN: none yet)
+        # the builtin rigid backend, unmodified: its loads are the frozen cargo's (same kernel, same motion)
+        kind = type(backend)
+        self._loads_are_frozen = (kind.advance is RigidBackend.advance and kind.initialize is RigidBackend.initialize
+                                  and kind.frozen_cargo is RigidBackend.frozen_cargo)
 
     def initialize(self, motion: TankMotion) -> FluidLoads:
         """Start the backend at the initial tank motion."""
@@ -76,7 +84,10 @@ class FluidCoupling:
     def advance_frozen(self, motion: TankMotion, dt_s: float, frozen_force_N, frozen_moment_Nm) -> FluidLoads:
         """:meth:`advance` with the frozen liquid's loads for ``motion`` given (tank frame, [N], [N m];
         the coupled step computes them with the motion)."""
-        loads = self.backend.advance(motion, dt_s)
+        if self._loads_are_frozen:   # what RigidBackend.advance would return, bit for bit
+            loads = FluidLoads.trusted(frozen_force_N, frozen_moment_Nm)
+        else:
+            loads = self.backend.advance(motion, dt_s)
         # each Exudyn call costs about a microsecond: set only what changed (a rigid backend's net
         # load is zero throughout)
         applied = self._applied

@@ -120,6 +120,18 @@ class OpenLoopDriver(Driver):
         np.multiply(self._mask, man.brake_Nm(t_s), out=self._brake)
         return DriverInputs(man.steer_rad(t_s), self._brake, t_s < self._hold_until)
 
+    @property
+    def brake_mask(self) -> np.ndarray:
+        """Each wheel's share of the brake table's torque (n_wheels,), set by :meth:`start`."""
+        return self._mask
+
+    def table_inputs(self, t_s: float) -> tuple[float, float, bool]:
+        """:meth:`inputs` as plain values: (brake torque of the table [N m], before the per-wheel
+        :attr:`brake_mask`; steer_rad; hold_speed). The coupled step uses it to skip building the
+        per-wheel array while the table's value stays the same."""
+        man = self.manoeuvre
+        return man.brake_Nm(t_s), man.steer_rad(t_s), t_s < self._hold_until
+
     def as_dict(self) -> dict:
         m = self.manoeuvre
         return {"brake_Nm": {"times_s": list(m.brake_Nm.times_s), "values": list(m.brake_Nm.values)},

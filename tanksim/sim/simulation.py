@@ -48,7 +48,7 @@ from ..vehicle.wheels import WheelSet
 from .config import SimulationConfig
 from .coupling import FluidCoupling, WheelLoads
 from .frozen_motions import FrozenMotionWatch
-from .driver import MAX_STEER_RAD, check_steer
+from .driver import MAX_STEER_RAD, OpenLoopDriver, check_steer
 from .metrics import run_metrics
 from .results import RunResult, SeriesRecorder
 from .signals import defer_termination
@@ -115,6 +115,10 @@ class Simulation:
         """The read-only view of this run handed to observers, drivers, stop conditions and metrics."""
         self.driver = config.run_driver()
         self._check_inputs = not getattr(self.driver, "inputs_in_range", False)
+        # the open-loop driver as it is (not a subclass changing its inputs): its tables are read
+        # directly and the per-wheel brake is rebuilt only when the table's value changes
+        self._tables = self.driver if type(self.driver) is OpenLoopDriver else None
+        self._brake_value = None   # the table value last spread over the wheels (None: none yet)
         self.stop_conditions = config.run_stop_conditions()
         self.metrics = config.run_metrics()
         if hasattr(self.driver, "start"):   # binds it to the vehicle (e.g. checks a braked-wheel mask)
@@ -303,6 +307,7 @@ class Simulation:
         wh.advance(st.pos[ax], st.rot[ax], st.vel[ax], st.omega[ax], np.zeros(wh.n), 0.0, dt, hold_speed=hold)
         wh.omega[:], wh.spin[:] = omega, spin
         self._drive = None   # advance() zeroed the drive torques
+        self._brake_value = None   # and the brake torques
         self.wheel_loads.apply(all_damping=True)
 
     def _read_step(self, dt: float) -> None:
@@ -317,18 +322,28 @@ class Simulation:
         st.read_step(wh.pred, self._axles, self._carrier_row, dt, self._frame, self.fluid.cargo)
         # driver inputs at mid-step: a brake step at t0 acts from exactly t0 on, whatever dt
         t_mid = t + 0.5 * dt
-        inputs = self.driver.inputs(t_mid, self.view)
-        steer, brake = inputs.steer_rad, self._brake
-        brake[:] = inputs.brake_Nm
-        if self._check_inputs:
-            if not -MAX_STEER_RAD <= steer <= MAX_STEER_RAD:
-                check_steer(f"driver steer_rad at t = {t_mid:.6g} s", steer)
-            if not brake.min() >= 0.0:
-                require_nonnegative(f"driver brake_Nm at t = {t_mid:.6g} s", brake.min())
-        hold = bool(inputs.hold_speed)
-        if self._gravity_of is not None and self.set_gravity(self._gravity_of(t_mid)):
-            self._read_step(dt)   # the tank frame's gravity and the frozen loads with the new gravity
-        drive = getattr(inputs, "drive_Nm", 0.0)
+        brake = self._brake
+        tables = self._tables
+        if tables is not None:   # what OpenLoopDriver.inputs gives (checked tables, no drive torque)
+            value, steer, hold = tables.table_inputs(t_mid)
+            if value != self._brake_value:   # (NaN never equals: written)
+                np.multiply(tables.brake_mask, value, out=brake)
+                self._brake_value = value
+            drive = 0.0
+        else:
+            inputs = self.driver.inputs(t_mid, self.view)
+            steer = inputs.steer_rad
+            brake[:] = inputs.brake_Nm
+            self._brake_value = None
+            if self._check_inputs:
+                if not -MAX_STEER_RAD <= steer <= MAX_STEER_RAD:
+                    check_steer(f"driver steer_rad at t = {t_mid:.6g} s", steer)
+                if not brake.min() >= 0.0:
+                    require_nonnegative(f"driver brake_Nm at t = {t_mid:.6g} s", brake.min())
+            hold = bool(inputs.hold_speed)
+            if self._gravity_of is not None and self.set_gravity(self._gravity_of(t_mid)):
+                self._read_step(dt)   # the tank frame's gravity and the frozen loads with the new gravity
+            drive = getattr(inputs, "drive_Nm", 0.0)
         if drive is not self._drive:   # a new value or array: copied in (a driver may reuse its array)
             wh.drive[:] = drive
             self._drive = drive if type(drive) is float else None
