@@ -303,9 +303,9 @@ class Simulation:
         driver's initial speed hold."""
         wh, st, ax = self.wheels, self.state, self._axle_rows
         hold = bool(self.driver.inputs(0.0, self.view).hold_speed)
-        omega, spin, domega = wh.omega.copy(), wh.spin.copy(), wh.domega.copy()
+        omega, spin = wh.omega.copy(), wh.spin.copy()
         wh.advance(st.pos[ax], st.rot[ax], st.vel[ax], st.omega[ax], np.zeros(wh.n), 0.0, dt, hold_speed=hold)
-        wh.omega[:], wh.spin[:], wh.domega[:] = omega, spin, domega
+        wh.omega[:], wh.spin[:] = omega, spin
         self._drive = None   # advance() zeroed the drive torques
         self._brake_value = None   # and the brake torques
         self.wheel_loads.apply(all_damping=True)

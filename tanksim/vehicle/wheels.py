@@ -16,14 +16,6 @@ with the brake as implicit Coulomb friction, |T_b| <= M_b: if holding the wheel
 otherwise it slips with T_b = -M_b sign(w_new) and Newton solves the smooth
 rest. No regularisation, so a held wheel neither creeps nor chatters.
 
-The Newton iteration is a chord one (one finite-difference slope) started from the spin
-extrapolated by the wheel's last change (state row DOMEGA): the spin changes smoothly from step
-to step, so the start is close and most steps need one or two corrections; it stops once the
-correction left is below 1e-11 max(1, |w|) rad/s, keeping the forces of the last evaluation.
-The Magic Formula is evaluated about 4.8 times per wheel and step while braking (the stick test,
-the start, its slope, the corrections, the side-force slope), down from 6.7 with a start at the
-last spin and a stop after one more evaluation.
-
 The spin mode is very stiff at low speed (time constant I_w v / (K_x r^2),
 tens of microseconds near standstill), so it needs an L-stable step; and a
 consistent one: the slip pairs the end-of-step spin with the end-of-step
@@ -73,8 +65,8 @@ N_ROWS = 9
 # rows of the kernel's per-wheel constants and state (WheelSet.const, WheelSet.state)
 OX, OY, OZ, STEERED, RADIUS, INERTIA, NTIRE, K_TIRE, C_TIRE, AXLE = range(10)
 N_CONST = 10
-OMEGA, SPIN, BRAKE_CMD, DRIVE, DAMPING, DAMPING_CHANGED, APPLIED_CONTACT, DOMEGA = range(8)
-N_STATE = 8
+OMEGA, SPIN, BRAKE_CMD, DRIVE, DAMPING, DAMPING_CHANGED, APPLIED_CONTACT = range(7)
+N_STATE = 7
 DAMPING_HYSTERESIS = 0.05
 
 
@@ -96,7 +88,7 @@ def _tire_torque(p, Fz, omega, r, vx, d, alpha, ntire, hold, drive):
     return -r * Fx + (1.0 - hold) * My + drive, Fx, Fy, My, kappa
 
 
-def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive, w_start):
+def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive):
     """Backward-Euler spin update with Coulomb brake.
 
     Returns (w_new, T_b, Fx, Fy, My, kappa, dT/dw): the forces at w_new, and the tire
@@ -107,8 +99,8 @@ def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive, w_start
     if abs(Tb) <= brake:
         return 0.0, Tb, Fx, Fy, My, kappa, 0.0
     Tb = brake if Tb > 0.0 else -brake      # slipping; the wheel turns against T_b
-    # chord Newton from w_start (the last spin rate extrapolated): one slope, then cheap iterations
-    wn = w_start
+    # chord Newton from the last spin rate: one slope, then cheap iterations
+    wn = w0
     T, Fx, Fy, My, kappa = _tire_torque(p, Fz, wn, r, vx, d, alpha, ntire, hold, drive)
     h = 1e-6 * max(1.0, abs(wn))
     slope = (_tire_torque(p, Fz, wn + h, r, vx, d, alpha, ntire, hold, drive)[0] - T) / h
@@ -117,10 +109,10 @@ def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive, w_start
         dg = m              # dT/dw > 0 (beyond the force peak): damped step, still converges
     for _ in range(50):
         step = (m * (wn - w0) - T - Tb) / dg
-        if abs(step) < 1e-11 * max(1.0, abs(wn)):
-            break           # the correction left is below the tolerance: wn and its forces stand
         wn -= step
         T, Fx, Fy, My, kappa = _tire_torque(p, Fz, wn, r, vx, d, alpha, ntire, hold, drive)
+        if abs(step) < 1e-11 * max(1.0, abs(wn)):
+            break
     return wn, Tb, Fx, Fy, My, kappa, slope
 
 
@@ -141,8 +133,7 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
     magnitude [N m]), DRIVE (drive torque [N m], + forward, reacted by its axle like the brake:
     a live axle's differential), DAMPING (horizontal damping [N s/m] of each tire connector,
     in/out), DAMPING_CHANGED, APPLIED_CONTACT (the contact the connectors are set to, kept by the
-    coupling), DOMEGA (the spin's change over the last step [rad/s], in/out: the spin solve's
-    start); steer [rad]; hold: 1.0 while the driver holds the speed (drive torque =
+    coupling); steer [rad]; hold: 1.0 while the driver holds the speed (drive torque =
     rolling-resistance moment), else 0.0.
     """
     axle_pos, axle_vel, axle_w = pred[0], pred[1], pred[2]
@@ -180,13 +171,8 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
         alpha = -math.atan2(vy, d)
         nt = const[NTIRE, i]
         drive = state[DRIVE, i]
-        w0 = omega[i]
-        w_start = w0 + state[DOMEGA, i]
-        if w_start * w0 <= 0.0:   # no change to extrapolate (first step, a stuck or reversing wheel)
-            w_start = w0
-        wn, Mb, Fx, Fy, My, kappa, slope = _spin_step(p, Fz, w0, const[INERTIA, i] / dt, r, vx, d,
-                                                      alpha, nt, hold, state[BRAKE_CMD, i], drive, w_start)
-        state[DOMEGA, i] = wn - w0
+        wn, Mb, Fx, Fy, My, kappa, slope = _spin_step(p, Fz, omega[i], const[INERTIA, i] / dt, r, vx, d,
+                                                      alpha, nt, hold, state[BRAKE_CMD, i], drive)
         omega[i] = wn
         spin[i] += dt * wn
         # horizontal damping of the contact: slip slopes over the slip denominator; dFx/dkappa
@@ -266,7 +252,6 @@ class WheelSet:
         self.omega, self.spin, self.damping = state[OMEGA], state[SPIN], state[DAMPING]
         self.brake, self.drive = state[BRAKE_CMD], state[DRIVE]
         self.damping_changed, self.applied_contact = state[DAMPING_CHANGED], state[APPLIED_CONTACT]
-        self.domega = state[DOMEGA]   # the spin's last change: the spin solve's start (wheel_step_kernel)
         self.omega[:] = model.speed_mps / self.radius   # rolling at the initial speed
         self.applied_contact[:] = 1.0                     # the model's connectors start in contact
         self.out = np.zeros((N_ROWS, n))
