@@ -14,7 +14,9 @@ Spin (paper eq. 20), integrated here by backward Euler:
 with the brake as implicit Coulomb friction, |T_b| <= M_b: if holding the wheel
 (w_new = 0) needs no more than M_b, it sticks and T_b is that holding torque;
 otherwise it slips with T_b = -M_b sign(w_new) and Newton solves the smooth
-rest. No regularisation, so a held wheel neither creeps nor chatters.
+rest. No regularisation, so a held wheel neither creeps nor chatters. An unbraked turning wheel
+skips the stick test (it could only stick with |T_b| <= 0, i.e. the holding torque zero to the
+last bit): one tire evaluation of about six saved, the result unchanged.
 
 The spin mode is very stiff at low speed (time constant I_w v / (K_x r^2),
 tens of microseconds near standstill), so it needs an L-stable step; and a
@@ -93,12 +95,17 @@ def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive):
 
     Returns (w_new, T_b, Fx, Fy, My, kappa, dT/dw): the forces at w_new, and the tire
     torque's slope (a chord slope of the last solve; 0 if the wheel stuck)."""
-    # stick: the torque that holds the wheel at rest, if the brake can supply it
-    T0, Fx, Fy, My, kappa = _tire_torque(p, Fz, 0.0, r, vx, d, alpha, ntire, hold, drive)
-    Tb = -m * w0 - T0
-    if abs(Tb) <= brake:
-        return 0.0, Tb, Fx, Fy, My, kappa, 0.0
-    Tb = brake if Tb > 0.0 else -brake      # slipping; the wheel turns against T_b
+    if brake == 0.0 and w0 != 0.0:
+        # no brake on a turning wheel: it could only stick if -m w0 were the tire torque at rest
+        # to the last bit, so the stick test (one tire evaluation) is skipped; T_b = 0 as it gives
+        Tb = 0.0
+    else:
+        # stick: the torque that holds the wheel at rest, if the brake can supply it
+        T0, Fx, Fy, My, kappa = _tire_torque(p, Fz, 0.0, r, vx, d, alpha, ntire, hold, drive)
+        Tb = -m * w0 - T0
+        if abs(Tb) <= brake:
+            return 0.0, Tb, Fx, Fy, My, kappa, 0.0
+        Tb = brake if Tb > 0.0 else -brake      # slipping; the wheel turns against T_b
     # chord Newton from the last spin rate: one slope, then cheap iterations
     wn = w0
     T, Fx, Fy, My, kappa = _tire_torque(p, Fz, wn, r, vx, d, alpha, ntire, hold, drive)
