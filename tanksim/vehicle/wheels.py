@@ -73,6 +73,18 @@ DAMPING_HYSTERESIS = 0.05
 
 
 TIRE_FORCES = None  # bound to each model's force kernel by specialise()
+TIRE_PREPARE = None  # bound to the model's prepare kernel, or _prepare_any (wheel_step_kernel_for)
+TIRE_AT = None       # bound to the model's prepared force kernel, or _forces_at_any
+
+
+def _prepare_any(p, Fz, alpha, vx):
+    """The split of a model without one: its inputs, for :func:`_forces_at_any`."""
+    return (Fz, alpha, vx)
+
+
+def _forces_at_any(p, q, kappa):
+    """``TIRE_FORCES`` at slip ``kappa`` for ``q = _prepare_any(p, Fz, alpha, vx)``."""
+    return TIRE_FORCES(p, q[0], kappa, q[1], q[2])
 
 
 def _wheel_forces(p, Fz, kappa, alpha, vx, ntire):
@@ -81,17 +93,23 @@ def _wheel_forces(p, Fz, kappa, alpha, vx, ntire):
     return ntire * Fx, ntire * Fy, ntire * My
 
 
-def _tire_torque(p, Fz, omega, r, vx, d, alpha, ntire, hold, drive):
-    """(T_tire [N m], Fx, Fy, My, kappa) of one wheel at spin rate omega, the drive torque ``drive``
-    [N m] included; hold = 1 adds a drive torque cancelling the rolling-resistance moment (speed
-    held), 0 none."""
+def _wheel_forces_at(p, q, kappa, ntire):
+    """:func:`_wheel_forces` at slip ``kappa`` for ``q = TIRE_PREPARE(p, Fz / ntire, alpha, vx)``."""
+    Fx, Fy, My = TIRE_AT(p, q, kappa)
+    return ntire * Fx, ntire * Fy, ntire * My
+
+
+def _tire_torque(p, q, omega, r, vx, d, ntire, hold, drive):
+    """(T_tire [N m], Fx, Fy, My, kappa) of one wheel at spin rate omega (its load, slip angle and
+    speed prepared in ``q``), the drive torque ``drive`` [N m] included; hold = 1 adds a drive torque
+    cancelling the rolling-resistance moment (speed held), 0 none."""
     kappa = (omega * r - vx) / d
-    Fx, Fy, My = _wheel_forces(p, Fz, kappa, alpha, vx, ntire)
+    Fx, Fy, My = _wheel_forces_at(p, q, kappa, ntire)
     return -r * Fx + (1.0 - hold) * My + drive, Fx, Fy, My, kappa
 
 
-def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive):
-    """Backward-Euler spin update with Coulomb brake.
+def _spin_step(p, q, w0, m, r, vx, d, ntire, hold, brake, drive):
+    """Backward-Euler spin update with Coulomb brake (``q``: the wheel's prepared tire state).
 
     Returns (w_new, T_b, Fx, Fy, My, kappa, dT/dw): the forces at w_new, and the tire
     torque's slope (a chord slope of the last solve; 0 if the wheel stuck)."""
@@ -101,23 +119,23 @@ def _spin_step(p, Fz, w0, m, r, vx, d, alpha, ntire, hold, brake, drive):
         Tb = 0.0
     else:
         # stick: the torque that holds the wheel at rest, if the brake can supply it
-        T0, Fx, Fy, My, kappa = _tire_torque(p, Fz, 0.0, r, vx, d, alpha, ntire, hold, drive)
+        T0, Fx, Fy, My, kappa = _tire_torque(p, q, 0.0, r, vx, d, ntire, hold, drive)
         Tb = -m * w0 - T0
         if abs(Tb) <= brake:
             return 0.0, Tb, Fx, Fy, My, kappa, 0.0
         Tb = brake if Tb > 0.0 else -brake      # slipping; the wheel turns against T_b
     # chord Newton from the last spin rate: one slope, then cheap iterations
     wn = w0
-    T, Fx, Fy, My, kappa = _tire_torque(p, Fz, wn, r, vx, d, alpha, ntire, hold, drive)
+    T, Fx, Fy, My, kappa = _tire_torque(p, q, wn, r, vx, d, ntire, hold, drive)
     h = 1e-6 * max(1.0, abs(wn))
-    slope = (_tire_torque(p, Fz, wn + h, r, vx, d, alpha, ntire, hold, drive)[0] - T) / h
+    slope = (_tire_torque(p, q, wn + h, r, vx, d, ntire, hold, drive)[0] - T) / h
     dg = m - slope
     if dg < m:
         dg = m              # dT/dw > 0 (beyond the force peak): damped step, still converges
     for _ in range(50):
         step = (m * (wn - w0) - T - Tb) / dg
         wn -= step
-        T, Fx, Fy, My, kappa = _tire_torque(p, Fz, wn, r, vx, d, alpha, ntire, hold, drive)
+        T, Fx, Fy, My, kappa = _tire_torque(p, q, wn, r, vx, d, ntire, hold, drive)
         if abs(step) < 1e-11 * max(1.0, abs(wn)):
             break
     return wn, Tb, Fx, Fy, My, kappa, slope
@@ -178,8 +196,9 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
         alpha = -math.atan2(vy, d)
         nt = const[NTIRE, i]
         drive = state[DRIVE, i]
-        wn, Mb, Fx, Fy, My, kappa, slope = _spin_step(p, Fz, omega[i], const[INERTIA, i] / dt, r, vx, d,
-                                                      alpha, nt, hold, state[BRAKE_CMD, i], drive)
+        q = TIRE_PREPARE(p, Fz / nt, alpha, vx)   # what the spin solve's evaluations share
+        wn, Mb, Fx, Fy, My, kappa, slope = _spin_step(p, q, omega[i], const[INERTIA, i] / dt, r, vx, d,
+                                                      nt, hold, state[BRAKE_CMD, i], drive)
         omega[i] = wn
         spin[i] += dt * wn
         # horizontal damping of the contact: slip slopes over the slip denominator; dFx/dkappa
@@ -188,7 +207,7 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
         if slope != 0.0:
             dFx = -slope * d / (r * r)
         else:
-            dFx = (_wheel_forces(p, Fz, kappa + hk, alpha, vx, nt)[0] - Fx) / hk
+            dFx = (_wheel_forces_at(p, q, kappa + hk, nt)[0] - Fx) / hk
         dFy = (_wheel_forces(p, Fz, kappa, alpha + hk, vx, nt)[1] - Fy) / hk
         Dn = max(dFx, dFy, 0.0) / d
         state[DAMPING_CHANGED, i] = 0.0
@@ -223,8 +242,14 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
 
 
 def wheel_step_kernel_for(tire: TireModel):
-    """The jitted :func:`wheel_step_kernel` of ``tire``'s model (compiled once per model)."""
-    return specialise(wheel_step_kernel, type(tire).force_kernel, (_wheel_forces, _tire_torque, _spin_step))
+    """The jitted :func:`wheel_step_kernel` of ``tire``'s model (compiled once per model), with its split
+    force kernel if it has one (``prepare_kernel``, ``prepared_force_kernel``), else the plain one."""
+    kind = type(tire)
+    prepare, at = kind.prepare_kernel, kind.prepared_force_kernel
+    if prepare is None or at is None:
+        prepare, at = _prepare_any, _forces_at_any
+    return specialise(wheel_step_kernel, kind.force_kernel, (_wheel_forces, _wheel_forces_at, _tire_torque, _spin_step),
+                      (("TIRE_PREPARE", prepare), ("TIRE_AT", at)))
 
 
 class WheelSet:

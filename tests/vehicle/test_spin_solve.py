@@ -23,8 +23,9 @@ import pytest
 
 from tanksim.sim.manoeuvre import Manoeuvre
 from tanksim.sim.simulation import Simulation, SimulationConfig
+from tanksim.vehicle.tires import MagicFormulaTire
 from tanksim.vehicle.tires.slip import vfloor
-from tanksim.vehicle.wheels import ALPHA, BRAKE, BRAKE_CMD, FX, FZ, OMEGA, VX
+from tanksim.vehicle.wheels import ALPHA, BRAKE, BRAKE_CMD, FX, FZ, OMEGA, VX, wheel_step_kernel_for
 
 DT = 1e-3
 REL_TOL = 1e-9
@@ -117,4 +118,35 @@ def test_unbraked_wheel_skips_the_stick_test_exactly(braking):
     s0[BRAKE_CMD] = s1[BRAKE_CMD]
     assert np.array_equal(s0, s1)
     assert np.all(o0[FX] != 0.0)
+    wh.state[:] = start
+
+
+class PlainMagicFormula(MagicFormulaTire):
+    """The pac2002 tire without its split force kernel: the wheel step calls force_kernel each time."""
+
+    prepare_kernel = None
+    prepared_force_kernel = None
+
+
+@pytest.mark.parametrize("brake_Nm", [None, 0.0], ids=["braked", "unbraked"])
+def test_split_force_kernel_gives_the_plain_kernels_numbers(braking, brake_Nm):
+    """The wheel step with the model's split kernel (load, slip angle and speed prepared once per
+    wheel) gives exactly what it gives with the plain force kernel at every evaluation."""
+    sim = braking
+    wh = sim.wheels
+    plain = wheel_step_kernel_for(PlainMagicFormula())
+    assert plain is not wheel_step_kernel_for(sim.tire)
+    sim._read_step(DT)
+    start = wh.state.copy()
+    results = []
+    for kernel in (wh._step, plain):
+        wh.state[:] = start
+        if brake_Nm is not None:
+            wh.brake[:] = brake_Nm
+        kernel(sim.tire.packed_coefficients, wh.pred, sim._axle_rot, wh.const, wh.state, wh.out, wh.axle_loads,
+               0.02, 0.0, wh.v_low, DT)
+        results.append((wh.state.copy(), wh.out.copy(), wh.axle_loads.copy()))
+    for a, b in zip(*results):
+        assert np.array_equal(a, b)
+    assert np.all(results[0][1][FX] != 0.0)
     wh.state[:] = start

@@ -14,6 +14,12 @@ forces and rolling-resistance moment. It supplies
   about the axle, opposing rolling. It must not allocate: the wheel step calls
   it about ten times per wheel and step.
 
+Optionally, a model may split ``force_kernel`` in two for the wheel step's spin solve, which
+evaluates one tire at several longitudinal slips with the same load, slip angle and speed:
+``prepare_kernel(p, Fz, alpha, vx) -> q`` (a tuple of floats: what depends on those alone) and
+``prepared_force_kernel(p, q, kappa) -> (Fx, Fy, My)``, the same numbers as ``force_kernel`` to the
+last bit. Without them the wheel step calls ``force_kernel`` for every evaluation.
+
 The wheel step (:mod:`tanksim.vehicle.wheels`) and :meth:`TireModel.forces` are
 compiled per model around ``force_kernel`` (:mod:`.specialise`). The base class
 derives the characteristic values the reports and checks use (peak and sliding
@@ -62,6 +68,8 @@ class TireModel(ABC):
 
     name: ClassVar[str] = ""
     force_kernel: ClassVar  # staticmethod(njit function of one tire), see the module docstring
+    prepare_kernel: ClassVar = None          # optional split of force_kernel (module docstring)
+    prepared_force_kernel: ClassVar = None
 
     def __init__(self, packed_coefficients, mu_scale: float = 1.0):
         self.mu_scale = require_positive("mu_scale", mu_scale, InputError)

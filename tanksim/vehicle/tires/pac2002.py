@@ -428,41 +428,60 @@ def _load_state(p, Fz):
 
 
 @njit(cache=True)
-def pac2002_force_kernel(p, Fz, kappa, alpha, vx):
-    """Fx [N], Fy [N], My [N m] of one wheel (tanksim conventions, see module docstring)."""
+def pac2002_prepare(p, Fz, alpha, vx):
+    """What :func:`pac2002_force_kernel` computes from the load, slip angle and speed alone (the pure
+    lateral force, the side-slip weighting's constants, the rolling-resistance terms), for
+    :func:`pac2002_forces_at` at any number of longitudinal slips (the wheel's spin solve)."""
+    if Fz <= 0.0:
+        return (Fz, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    Fzc, dfz, scale = _load_state(p, Fz)
+    a = -min(max(alpha, p[I_ALPMIN]), p[I_ALPMAX])  # ISO slip angle of the data
+    Fy0, _, muy = _pure_lateral(p, Fzc, dfz, a)
+    Exa = min(p[I_REX1] + p[I_REX2] * dfz, 1.0)
+    Byk = p[I_RBY1] * math.cos(math.atan(p[I_RBY2] * (a - p[I_RBY3]))) * p[I_LYKA]
+    Eyk = min(p[I_REY1] + p[I_REY2] * dfz, 1.0)
+    SHyk = p[I_RHY1] + p[I_RHY2] * dfz
+    Gyk_den = _mf_cos(Byk, p[I_RCY1], Eyk, SHyk)
+    DVyk = muy * Fzc * (p[I_RVY1] + p[I_RVY2] * dfz) * math.cos(math.atan(p[I_RVY4] * a))
+    u = vx / p[I_LONGVL]
+    s = vx / vfloor(vx, p[I_VXLOW])
+    My_load = -s * Fz * p[I_R0]
+    return (Fz, Fzc, dfz, scale, a, Fy0, Exa, Byk, Eyk, SHyk, Gyk_den, DVyk, My_load,
+            p[I_QSY3] * abs(u), p[I_QSY4] * u ** 4)
+
+
+@njit(cache=True)
+def pac2002_forces_at(p, q, kappa):
+    """Fx [N], Fy [N], My [N m] at slip ``kappa`` for ``q = pac2002_prepare(p, Fz, alpha, vx)``: the
+    very operations of :func:`pac2002_force_kernel`, so the same numbers to the last bit."""
+    Fz, Fzc, dfz, scale, a, Fy0, Exa, Byk, Eyk, SHyk, Gyk_den, DVyk, My_load, My_u, My_u4 = q
     if Fz <= 0.0:
         return 0.0, 0.0, 0.0
-    Fzc, dfz, scale = _load_state(p, Fz)
     k = min(max(kappa, p[I_KPUMIN]), p[I_KPUMAX])
-    a = -min(max(alpha, p[I_ALPMIN]), p[I_ALPMAX])  # ISO slip angle of the data
     Fx0, _, _ = _pure_longitudinal(p, Fzc, dfz, k)
-    Fy0, _, muy = _pure_lateral(p, Fzc, dfz, a)
 
     # Combined slip: Fx reduced by side slip.
     Bxa = p[I_RBX1] * math.cos(math.atan(p[I_RBX2] * k)) * p[I_LXAL]
     Cxa = p[I_RCX1]
-    Exa = min(p[I_REX1] + p[I_REX2] * dfz, 1.0)
     SHxa = p[I_RHX1]
     Gxa = _mf_cos(Bxa, Cxa, Exa, a + SHxa) / _mf_cos(Bxa, Cxa, Exa, SHxa)
 
     # Combined slip: Fy reduced by longitudinal slip, plus kappa-induced side force.
-    Byk = p[I_RBY1] * math.cos(math.atan(p[I_RBY2] * (a - p[I_RBY3]))) * p[I_LYKA]
-    Cyk = p[I_RCY1]
-    Eyk = min(p[I_REY1] + p[I_REY2] * dfz, 1.0)
-    SHyk = p[I_RHY1] + p[I_RHY2] * dfz
-    Gyk = _mf_cos(Byk, Cyk, Eyk, k + SHyk) / _mf_cos(Byk, Cyk, Eyk, SHyk)
-    DVyk = muy * Fzc * (p[I_RVY1] + p[I_RVY2] * dfz) * math.cos(math.atan(p[I_RVY4] * a))
+    Gyk = _mf_cos(Byk, p[I_RCY1], Eyk, k + SHyk) / Gyk_den
     SVyk = DVyk * math.sin(p[I_RVY5] * math.atan(p[I_RVY6] * k)) * p[I_LVYKA]
 
     Fx = Gxa * Fx0 * scale
     Fy = (Gyk * Fy0 + SVyk) * scale
 
     # Rolling resistance moment, viscous below VXLOW so it vanishes at rest.
-    u = vx / p[I_LONGVL]
-    s = vx / vfloor(vx, p[I_VXLOW])
-    My = -s * Fz * p[I_R0] * (p[I_QSY1] + p[I_QSY2] * Fx / p[I_FNOMIN]
-                              + p[I_QSY3] * abs(u) + p[I_QSY4] * u ** 4) * p[I_LMY]
+    My = My_load * (p[I_QSY1] + p[I_QSY2] * Fx / p[I_FNOMIN] + My_u + My_u4) * p[I_LMY]
     return Fx, Fy, My
+
+
+@njit(cache=True)
+def pac2002_force_kernel(p, Fz, kappa, alpha, vx):
+    """Fx [N], Fy [N], My [N m] of one wheel (tanksim conventions, see module docstring)."""
+    return pac2002_forces_at(p, pac2002_prepare(p, Fz, alpha, vx), kappa)
 
 
 @njit(cache=True)
@@ -493,6 +512,8 @@ class MagicFormulaTire(TireModel):
 
     name = "pac2002"
     force_kernel = staticmethod(pac2002_force_kernel)
+    prepare_kernel = staticmethod(pac2002_prepare)
+    prepared_force_kernel = staticmethod(pac2002_forces_at)
 
     def __init__(self, coefficients: MagicFormulaCoefficients | None = None,
                  mu_scale: float = 1.0, symmetric: bool = True):

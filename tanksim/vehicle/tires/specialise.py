@@ -38,13 +38,15 @@ TIRE_FORCES_GLOBAL = "TIRE_FORCES"
 """The global a template calls as ``TIRE_FORCES(p, Fz, kappa, alpha, vx) -> (Fx, Fy, My)``."""
 
 
-def _source_digest(py_func) -> str | None:
-    """Hash of the force kernel's name and its whole module source (None: source unavailable)."""
+def _source_digest(py_func, bindings: tuple = ()) -> str | None:
+    """Hash of the force kernel's name and its whole module source, and of the bound functions' names
+    (None: source unavailable)."""
     try:
         source = inspect.getsource(inspect.getmodule(py_func))
     except (OSError, TypeError):
         return None
-    text = f"{py_func.__module__}.{py_func.__qualname__}\n{source}"
+    bound = "".join(f"\n{name} = {fn.__module__}.{fn.__qualname__}" for name, fn in bindings)
+    text = f"{py_func.__module__}.{py_func.__qualname__}\n{source}{bound}"
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -57,20 +59,26 @@ def _copy(fn: types.FunctionType, namespace: dict, digest: str | None) -> types.
 
 
 @functools.lru_cache(maxsize=None)
-def specialise(template: types.FunctionType, force_kernel, helpers: tuple = ()):
+def specialise(template: types.FunctionType, force_kernel, helpers: tuple = (), bindings: tuple = ()):
     """A jitted copy of the plain function ``template`` whose global ``TIRE_FORCES`` is
     ``force_kernel`` (a numba ``njit`` function of one tire); one copy per call signature per process.
 
     helpers: plain functions of the template's module that call ``TIRE_FORCES`` (or each other) and
     that the template calls by name; each gets a jitted copy in the same namespace. (Passing the
     force kernel down as an argument instead would make it a run-time address, which numba cannot
-    cache.)
+    cache.) bindings: (global name, function) pairs bound the same way: a jitted function as it is
+    (another kernel of the model, from the force kernel's module: its source is in the copy's hash),
+    a plain function of the template's module as a jitted copy, like a helper. The bound functions'
+    names are in the hash too, so two bindings of one template never share a cached copy.
     """
-    digest = _source_digest(force_kernel.py_func)
+    digest = _source_digest(force_kernel.py_func, bindings)
     namespace = dict(template.__globals__)
     namespace[TIRE_FORCES_GLOBAL] = force_kernel
-    for helper in helpers:
+    for helper in helpers + tuple(fn for _, fn in bindings if not hasattr(fn, "py_func")):
         if helper.__globals__ is not template.__globals__:
             raise ValueError(f"helper {helper.__qualname__} must live in the module of {template.__qualname__}")
+    for helper in helpers:
         namespace[helper.__name__] = njit(_copy(helper, namespace, digest))
+    for name, fn in bindings:
+        namespace[name] = fn if hasattr(fn, "py_func") else njit(_copy(fn, namespace, digest))
     return njit(cache=digest is not None)(_copy(template, namespace, digest))
