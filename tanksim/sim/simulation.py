@@ -98,9 +98,12 @@ class Simulation:
         self._carrier_row = names.index(self.layout.carrier)
         self._axle_rows = slice(len(names), len(names) + len(m.axles))
         # the step kernel's frame: tank offset [m, body axes], gravity [m/s^2, world] (set_gravity writes it)
-        self._frame = np.array([self.layout.tank_offset_m, (0.0, 0.0, -self.layout.gravity_mps2)], float)
-        self._gravity_world = self._frame[1]
+        frame = np.array([self.layout.tank_offset_m, (0.0, 0.0, -self.layout.gravity_mps2)], float)
         self._axles = np.array([self._axle_rows.start, self._axle_rows.stop], np.int64)
+        self._frame = self.state.bind_step(self.wheels.pred, self._axles, self._carrier_row, config.dt_s, frame,
+                                           self.fluid.cargo)   # the packed copy the step kernel reads
+        self._gravity_world = self._frame[1]
+        self._dt = config.dt_s
         self._axle_rot = self.state.rot[self._axle_rows]   # a view: the reader writes in place
         self._brake = self.wheels.brake                    # the wheels' own buffer, filled per step
         self._drive = None                                 # the last scalar drive torque copied in
@@ -315,11 +318,16 @@ class Simulation:
         use it: the spin step is implicit, so pairing it with the start-of-step vehicle speed would
         bias the slip by a*dt/v), the tank frame's motion and the frozen cargo's loads, in one call
         (tanksim.vehicle.state.step_state_kernel)."""
-        self.state.read_step(self.wheels.pred, self._axles, self._carrier_row, dt, self._frame, self.fluid.cargo)
+        st = self.state
+        if dt != self._dt:
+            st.step_dt = self._dt = dt
+        st.read_bound()
 
     def _step(self, t: float, dt: float) -> StepRecord:
         st, wh = self.state, self.wheels
-        st.read_step(wh.pred, self._axles, self._carrier_row, dt, self._frame, self.fluid.cargo)
+        if dt != self._dt:
+            st.step_dt = self._dt = dt
+        st.read_bound()
         # driver inputs at mid-step: a brake step at t0 acts from exactly t0 on, whatever dt
         t_mid = t + 0.5 * dt
         brake = self._brake

@@ -98,6 +98,16 @@ def step_state_kernel(q, q_t, q_tt, q_ref, idx, vec, rot, pred, axles, carrier, 
     out[M_TRACTOR + 2, 0], out[M_TRACTOR + 2, 1], out[M_TRACTOR + 2, 2] = vec[ACC, 0, 0], vec[ACC, 0, 1], 0.0
 
 
+@njit(cache=True)
+def step_state_packed(q, q_t, q_tt, ints, floats, vec, rot, pred, out):
+    """:func:`step_state_kernel` with its constant arguments packed into two arrays (each argument
+    costs from Python): ``ints`` = carrier row, first and end axle row, then ``idx``; ``floats`` =
+    ``q_ref``, ``frame`` (6), ``cargo`` (15), dt (see :meth:`StateReader.bind_step`)."""
+    n = q.shape[0]
+    step_state_kernel(q, q_t, q_tt, floats[:n], ints[3:], vec, rot, pred, ints[1:3], ints[0], floats[n + 21],
+                      floats[n:n + 6].reshape((2, 3)), floats[n + 6:n + 21].reshape((5, 3)), out)
+
+
 class StateReader:
     """Reads rigid nodes (Euler parameters) from an assembled system.
 
@@ -125,6 +135,30 @@ class StateReader:
         q_tt = np.asarray(sd.GetODE2Coordinates_tt(), float)
         rigid_states_kernel(q, q_t, q_tt, self.q_ref, self.idx, self.pos, self.rot, self.vel, self.omega,
                             self.acc, self.alpha)
+
+    def bind_step(self, pred, axles, carrier, dt, frame, cargo):
+        """Pack :meth:`read_step`'s arguments once for :meth:`read_bound`. Returns the packed copy of
+        ``frame`` (2, 3), a view the caller writes from then on (a new gravity); :attr:`step_dt`
+        is dt, and may be set."""
+        n = self.q_ref.shape[0]
+        self._ints = np.concatenate(([carrier], np.asarray(axles), self.idx)).astype(np.int64)
+        self._floats = np.concatenate((self.q_ref, np.ravel(frame), np.ravel(cargo), [dt])).astype(float)
+        self._pred = pred
+        return self._floats[n:n + 6].reshape(2, 3)
+
+    @property
+    def step_dt(self) -> float:
+        """The step [s] :meth:`read_bound` predicts the axles over."""
+        return float(self._floats[-1])
+
+    @step_dt.setter
+    def step_dt(self, dt: float) -> None:
+        self._floats[-1] = dt
+
+    def read_bound(self):
+        """:meth:`read_step` with the arguments of :meth:`bind_step`."""
+        q, q_t, q_tt = self._coordinates
+        step_state_packed(q(), q_t(), q_tt(), self._ints, self._floats, self.vec, self.rot, self._pred, self.step_out)
 
     def read_step(self, pred, axles, carrier, dt, frame, cargo):
         """:meth:`read` and the rest of :func:`step_state_kernel` (its arguments), into ``pred`` and
