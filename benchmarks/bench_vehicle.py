@@ -16,25 +16,37 @@ Timings on a shared machine are noisy: read the medians, compare before/after in
 
 Where the time goes (3-axle braking, dt = 1 ms, this 2-core machine shared with other jobs):
 
-* Exudyn's solver: about 42 us per step (about 2.1 modified-Newton iterations per step, two
-  Jacobians per run; with the loads held fixed it takes 28 us: the changing loads cost
-  iterations, not overhead). Untouched: any change of its settings changes the results.
-* the Python coupling, before the fused step (commit 7d34fb7): about 80 us per step quiet
-  (8.2x real time overall). Its phases: the state read and the axle prediction (two compiled calls), the
-  wheel kernel with 26 arguments (numba's dispatch: 1.4 us warm, more in a run), the tank
-  motion and the frozen cargo's loads (two more calls and seven arrays built per step), numpy's
-  mean for the ground speed (8 us), eight Exudyn load writes, and a sample row every 5 steps
-  from Python lists and per-unit numpy reductions (35 us a row).
-* now, 43 us per step in a run at load ~2 (11.5x real time; 32x at dt = 3 ms). Measured inside
-  the run, per step: the wheel/tire kernel 12.7 us (the tire physics: by the code's count the
-  backward-Euler spin solve evaluates the Magic Formula 5 to 8 times per wheel), the state kernel with its three
-  Exudyn reads 6.8 (one compiled call: state, axle prediction, tank motion, frozen loads,
-  tractor speeds; tanksim.vehicle.state.step_state_kernel), the six axle-load writes 5.4, the
-  fluid backend and the net fluid loads 4.7 (written only when they change: once for rigid
-  cargo), the driver 3.6, the step record 3.3, the tank motion object 2.4, the sample rows
-  2.0 (one compiled call per row into a preallocated array), the loop, metrics and stop
-  conditions 2.2. In the same session, before/after medians under load: 3-axle 1 ms
-  2.03 -> 1.54 s, 3 ms 0.81 -> 0.50 s, 5-axle 3.03 -> 2.28 s; all results bit-identical.
+* Exudyn's solver: about 42 us per step quiet. Its own timers (SimulationSettings.show.computationTime,
+  ``.statistics``): besides the Python pre-step function, the ODE2 right-hand side (connectors,
+  loads, gravity) is about half of its time, the constraints' reaction forces a fifth, the mass
+  matrix, AE residual and Newton increments the rest; two Jacobians and factorisations per run.
+  It makes 2.12 modified-Newton iterations per step (1.0 with the loads held fixed: 25 us per
+  step, so each further iteration costs about 14 us; the changing loads cost iterations, not
+  overhead). Nothing that leaves the results alone pays: EXUdense instead of EigenDense, sensors
+  and solution output off, one thread (already) are within the noise. Of the levers that change
+  results, Tait-Bryan (RotationRxyz) nodes instead of Euler parameters drop the five EP
+  constraints but not the time (25.1 vs 24.7 us best, loads fixed), relativeTolerance 1e-3
+  instead of 1e-4 cuts the iterations only to 1.98 per step (6 %) and moves the stop distance by
+  4e-5; the absolute tolerance does not bind. Left as it was: this is the floor (24x real time
+  with no Python at all).
+* the Python coupling: 39 us per step in a quiet run before this round (12.4x real time, 34.1x
+  at 3 ms). Per phase, each timed alone mid-stop (``--phases``, warm caches, load about 1.4;
+  before -> after in the same session): the state kernel with its three Exudyn reads
+  4.7 (its constant arguments packed into two arrays: 9 arguments instead of 14); the driver
+  1.1 -> 0.8 (an unmodified OpenLoopDriver's tables are read directly, the per-wheel brake array
+  rebuilt only when the table's value changes); the wheel/tire kernel 8.1 -> 7.6 (pac2002's
+  force kernel split into what depends on load, slip angle and speed, prepared once per wheel,
+  and what on the slip, evaluated 5 to 8 times by the spin solve; an unbraked turning wheel
+  skips the stick test: 5.7 -> 4.7 evaluations per wheel and step in the lane change); the six
+  axle-load writes 3.9 (numpy views are the fastest argument Exudyn takes; lists are slower);
+  the fluid backend and its loads 3.1 -> 1.0 (the rigid backend's loads are its frozen cargo's,
+  already computed by the state kernel: not called); one sample row 4.4 every 5 steps; the whole
+  coupled step without a sample 27.4 -> 24.7. Inside a run every Python operation costs two to
+  three times that (the solver's work between steps evicts the caches).
+* figures of one session, 6 interleaved passes of the three cases (load 1.2 to 1.7, so slower
+  than quiet), medians before -> after: 3-axle 1 ms wall 1.001 -> 0.910 s (10.0x -> 11.0x),
+  Python 51.9 -> 42.7 us per step, Exudyn 48 us; 3 ms 0.351 -> 0.328 s (28.5x -> 30.5x), Python
+  53.9 -> 46.4; 5-axle 1.515 -> 1.392 s (6.6x -> 7.2x), Python 61.4 -> 48.1. All results bit-identical.
 
     python benchmarks/bench_vehicle.py [--repeat 5] [--backend rigid] [--dt 0.001] [--phases]
 """
@@ -127,7 +139,8 @@ def phases(backend: str, dt: float, number: int = 2000, repeat: int = 7):
     wh, motion = sim.wheels, sim.tank_motion(2.0)
     frozen = (np.zeros(3), np.zeros(3))
     items = [("state read, prediction, tank motion", lambda: sim._read_step(dt)),
-             ("driver inputs", lambda: sim.driver.inputs(2.0, sim.view)),
+             ("driver inputs", lambda: sim._tables.table_inputs(2.0) if sim._tables is not None
+              else sim.driver.inputs(2.0, sim.view)),
              ("wheel/tire kernel", lambda: wh.advance_predicted(sim._axle_rot, 0.0, dt)),
              ("axle loads into Exudyn", sim.wheel_loads.apply),
              ("fluid backend and its loads", lambda: sim.fluid.advance_frozen(motion, dt, *frozen)),
