@@ -118,16 +118,18 @@ class Simulation:
         """The read-only view of this run handed to observers, drivers, stop conditions and metrics."""
         self.driver = config.run_driver()
         self._check_inputs = not getattr(self.driver, "inputs_in_range", False)
-        # the open-loop driver as it is (not a subclass changing its inputs): its tables are read
-        # directly and the per-wheel brake is rebuilt only when the table's value changes
-        self._tables = self.driver if type(self.driver) is OpenLoopDriver else None
-        self._brake_value = None   # the table value last spread over the wheels (None: none yet)
         self.stop_conditions = config.run_stop_conditions()
         self.metrics = config.run_metrics()
         if hasattr(self.driver, "start"):   # binds it to the vehicle (e.g. checks a braked-wheel mask)
             self.driver.start(self.view)
         # a driver that moves the road (a tilt table) gives gravity in the world frame per step
         self._gravity_of = getattr(self.driver, "gravity_mps2", None)
+        # the open-loop driver as it is (no subclass or instance changing its inputs, no gravity): its
+        # tables are read directly and the per-wheel brake is rebuilt only when the table's value changes
+        d = self.driver
+        plain = type(d) is OpenLoopDriver and "inputs" not in vars(d) and self._gravity_of is None
+        self._tables = d if plain else None
+        self._brake_value = None   # the table value last spread over the wheels (None: none yet)
 
     def set_gravity(self, gravity_world_mps2) -> bool:
         """Gravity in the world frame [m/s^2] from now on: every body's gravity load and the gravity
