@@ -43,10 +43,11 @@ Where the time goes (3-axle braking, dt = 1 ms, this 2-core machine shared with 
   already computed by the state kernel: not called); one sample row 4.4 every 5 steps; the whole
   coupled step without a sample 27.4 -> 24.7. Inside a run every Python operation costs two to
   three times that (the solver's work between steps evicts the caches).
-* figures of one session, 6 interleaved passes of the three cases (load 1.2 to 1.7, so slower
-  than quiet), medians before -> after: 3-axle 1 ms wall 1.001 -> 0.910 s (10.0x -> 11.0x),
-  Python 51.9 -> 42.7 us per step, Exudyn 48 us; 3 ms 0.351 -> 0.328 s (28.5x -> 30.5x), Python
-  53.9 -> 46.4; 5-axle 1.515 -> 1.392 s (6.6x -> 7.2x), Python 61.4 -> 48.1. All results bit-identical.
+* figures of one session, 5 interleaved passes of the three cases (load 1.1 to 1.2: another job
+  on the other core), before -> after, median (best) real-time factor and per-step Python /
+  Exudyn of the median run: 3-axle 1 ms 9.4x (12.6x) -> 12.9x (14.5x), 52.5 / 53 -> 34.4 / 43 us
+  (best runs: 38.8 / 41 -> 29.2 / 40 us); 3 ms 29.7x (34.1x) -> 33.8x (41.2x), Python 50.3 ->
+  40.0 us; 5-axle 7.5x (8.0x) -> 8.3x (8.8x), Python 52.9 -> 40.6 us. All results bit-identical.
 
     python benchmarks/bench_vehicle.py [--repeat 5] [--backend rigid] [--dt 0.001] [--phases]
 """
