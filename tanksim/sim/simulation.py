@@ -48,7 +48,7 @@ from ..vehicle.wheels import WheelSet
 from .config import SimulationConfig
 from .coupling import FluidCoupling, WheelLoads
 from .frozen_motions import FrozenMotionWatch
-from .driver import MAX_STEER_RAD, check_steer
+from .driver import MAX_STEER_RAD, OpenLoopDriver, check_steer
 from .metrics import run_metrics
 from .results import RunResult, SeriesRecorder
 from .signals import defer_termination
@@ -98,9 +98,12 @@ class Simulation:
         self._carrier_row = names.index(self.layout.carrier)
         self._axle_rows = slice(len(names), len(names) + len(m.axles))
         # the step kernel's frame: tank offset [m, body axes], gravity [m/s^2, world] (set_gravity writes it)
-        self._frame = np.array([self.layout.tank_offset_m, (0.0, 0.0, -self.layout.gravity_mps2)], float)
-        self._gravity_world = self._frame[1]
+        frame = np.array([self.layout.tank_offset_m, (0.0, 0.0, -self.layout.gravity_mps2)], float)
         self._axles = np.array([self._axle_rows.start, self._axle_rows.stop], np.int64)
+        self._frame = self.state.bind_step(self.wheels.pred, self._axles, self._carrier_row, config.dt_s, frame,
+                                           self.fluid.cargo)   # the packed copy the step kernel reads
+        self._gravity_world = self._frame[1]
+        self._dt = config.dt_s
         self._axle_rot = self.state.rot[self._axle_rows]   # a view: the reader writes in place
         self._brake = self.wheels.brake                    # the wheels' own buffer, filled per step
         self._drive = None                                 # the last scalar drive torque copied in
@@ -121,6 +124,12 @@ class Simulation:
             self.driver.start(self.view)
         # a driver that moves the road (a tilt table) gives gravity in the world frame per step
         self._gravity_of = getattr(self.driver, "gravity_mps2", None)
+        # the open-loop driver as it is (no subclass or instance changing its inputs, no gravity): its
+        # tables are read directly and the per-wheel brake is rebuilt only when the table's value changes
+        d = self.driver
+        plain = type(d) is OpenLoopDriver and "inputs" not in vars(d) and self._gravity_of is None
+        self._tables = d if plain else None
+        self._brake_value = None   # the table value last spread over the wheels (None: none yet)
 
     def set_gravity(self, gravity_world_mps2) -> bool:
         """Gravity in the world frame [m/s^2] from now on: every body's gravity load and the gravity
@@ -303,6 +312,7 @@ class Simulation:
         wh.advance(st.pos[ax], st.rot[ax], st.vel[ax], st.omega[ax], np.zeros(wh.n), 0.0, dt, hold_speed=hold)
         wh.omega[:], wh.spin[:] = omega, spin
         self._drive = None   # advance() zeroed the drive torques
+        self._brake_value = None   # and the brake torques
         self.wheel_loads.apply(all_damping=True)
 
     def _read_step(self, dt: float) -> None:
@@ -310,25 +320,40 @@ class Simulation:
         use it: the spin step is implicit, so pairing it with the start-of-step vehicle speed would
         bias the slip by a*dt/v), the tank frame's motion and the frozen cargo's loads, in one call
         (tanksim.vehicle.state.step_state_kernel)."""
-        self.state.read_step(self.wheels.pred, self._axles, self._carrier_row, dt, self._frame, self.fluid.cargo)
+        st = self.state
+        if dt != self._dt:
+            st.step_dt = self._dt = dt
+        st.read_bound()
 
     def _step(self, t: float, dt: float) -> StepRecord:
         st, wh = self.state, self.wheels
-        st.read_step(wh.pred, self._axles, self._carrier_row, dt, self._frame, self.fluid.cargo)
+        if dt != self._dt:
+            st.step_dt = self._dt = dt
+        st.read_bound()
         # driver inputs at mid-step: a brake step at t0 acts from exactly t0 on, whatever dt
         t_mid = t + 0.5 * dt
-        inputs = self.driver.inputs(t_mid, self.view)
-        steer, brake = inputs.steer_rad, self._brake
-        brake[:] = inputs.brake_Nm
-        if self._check_inputs:
-            if not -MAX_STEER_RAD <= steer <= MAX_STEER_RAD:
-                check_steer(f"driver steer_rad at t = {t_mid:.6g} s", steer)
-            if not brake.min() >= 0.0:
-                require_nonnegative(f"driver brake_Nm at t = {t_mid:.6g} s", brake.min())
-        hold = bool(inputs.hold_speed)
-        if self._gravity_of is not None and self.set_gravity(self._gravity_of(t_mid)):
-            self._read_step(dt)   # the tank frame's gravity and the frozen loads with the new gravity
-        drive = getattr(inputs, "drive_Nm", 0.0)
+        brake = self._brake
+        tables = self._tables
+        if tables is not None:   # what OpenLoopDriver.inputs gives (checked tables, no drive torque)
+            value, steer, hold = tables.table_inputs(t_mid)
+            if value != self._brake_value:   # (NaN never equals: written)
+                np.multiply(tables.brake_mask, value, out=brake)
+                self._brake_value = value
+            drive = 0.0
+        else:
+            inputs = self.driver.inputs(t_mid, self.view)
+            steer = inputs.steer_rad
+            brake[:] = inputs.brake_Nm
+            self._brake_value = None
+            if self._check_inputs:
+                if not -MAX_STEER_RAD <= steer <= MAX_STEER_RAD:
+                    check_steer(f"driver steer_rad at t = {t_mid:.6g} s", steer)
+                if not brake.min() >= 0.0:
+                    require_nonnegative(f"driver brake_Nm at t = {t_mid:.6g} s", brake.min())
+            hold = bool(inputs.hold_speed)
+            if self._gravity_of is not None and self.set_gravity(self._gravity_of(t_mid)):
+                self._read_step(dt)   # the tank frame's gravity and the frozen loads with the new gravity
+            drive = getattr(inputs, "drive_Nm", 0.0)
         if drive is not self._drive:   # a new value or array: copied in (a driver may reuse its array)
             wh.drive[:] = drive
             self._drive = drive if type(drive) is float else None
