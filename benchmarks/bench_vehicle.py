@@ -48,6 +48,9 @@ Where the time goes (3-axle braking, dt = 1 ms, this 2-core machine shared with 
   Exudyn of the median run: 3-axle 1 ms 9.4x (12.6x) -> 12.9x (14.5x), 52.5 / 53 -> 34.4 / 43 us
   (best runs: 38.8 / 41 -> 29.2 / 40 us); 3 ms 29.7x (34.1x) -> 33.8x (41.2x), Python 50.3 ->
   40.0 us; 5-axle 7.5x (8.0x) -> 8.3x (8.8x), Python 52.9 -> 40.6 us. All results bit-identical.
+* a quiet machine afterwards (``--repeat 7``, load 0.2-0.4): 3-axle 1 ms 14.0x (best 14.3x), 31.3 us
+  Python + 40.1 us Exudyn per step; 3 ms 36.8x (38.0x), 35.6 + 45.9 us; 5-axle 8.8x (8.9x), 37.3 +
+  75.8 us. The aims (18x, 40x) are not reached: at 1 ms Exudyn's 40 us alone allow 25x.
 
     python benchmarks/bench_vehicle.py [--repeat 5] [--backend rigid] [--dt 0.001] [--phases]
 """

@@ -18,20 +18,22 @@ per second (cells x steps / wall s), wall seconds per simulated second and milli
 step. The first call compiles the numba kernels (cached on disk); a warm-up run on a small grid
 is done first so compile time is not counted.
 
-Measured on the 2-core machine with the fused step kernels, the fused multigrid solve and the merged small
-cut cells (``--repeat 3``, medians; load average 0.2-0.9, a quiet machine):
+Measured on the 2-core machine with the fused step kernels, the fused multigrid solve, the merged small
+cut cells and the 3-D grids' tolerance (``--repeat 3``, medians; load average 0.4-0.9, a quiet machine):
 
     tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
-     box     128x56    xz   mgcg    8.0    10.77   4080     2.64   2.715e+06     1.35   16.6     44596   10008.8   6.6e-14
-     box      64x64    yz   mgcg    4.0     1.21    879     1.37   2.980e+06     0.30   14.6     29514  -10543.6   4.9e-14
-circular      64x64    yz   mgcg    4.0     1.88    901     2.09   1.958e+06     0.47    nan     30185  -10456.7  -3.5e-14
-     box   64x24x28   3-D   mgcg    2.0    11.97    517    23.16   1.857e+06     5.99   21.5     44428   29921.7   4.4e-13
-     box   64x24x28   3-D  split    2.0     7.93    890     8.90   4.830e+06     3.96    nan    100121   30951.6   4.4e-13
+     box     128x56    xz   mgcg    8.0    10.28   4080     2.52   2.845e+06     1.28   16.6     44596   10008.8   6.6e-14
+     box      64x64    yz   mgcg    4.0     1.17    879     1.34   3.064e+06     0.29   14.6     29514  -10543.6   4.9e-14
+circular      64x64    yz   mgcg    4.0     1.56    901     1.74   2.359e+06     0.39    nan     30185  -10456.7  -3.5e-14
+     box   64x24x28   3-D   mgcg    2.0    10.13    517    19.60   2.194e+06     5.07   17.6     44428   29921.7   1.4e-13
+     box   64x24x28   3-D  split    2.0     6.59    890     7.40   5.809e+06     3.29    nan    100121   30951.6   4.4e-13
 
-At the start of the same session, before these three changes, the 128x56 case took 34.9 s on the same
-machine at load ~0.7 (4080 steps, the same F max): 3.2x. OpenFOAM's interFoam (v1912, serial) takes about
-100 s on this machine for the same case and grid: 9.3x that. The 3-D exact projection: 11.97 s (8 s was the
-aim; 56.8 s under load ~6 before). The circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
+The round before (the same table, load 0.2-0.9, the 3-D grids at rtol 1e-11): 10.77, 1.21, 1.88, 11.97 (21.5
+PCG iterations per step) and 7.93 s. At the start of that session, before the fused kernels and the merged
+cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.4x now.
+OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 9.7x
+this. The 3-D exact projection: 10.13 s (8 s was the aim; 56.8 s under load ~6 before the fused kernels). The
+circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
 the small cut cells were merged, ``tanksim_vof.merging``; ``benchmarks/bench_cutcells.py`` compares the
 two step bounds in one run). ("PCG it" is counted by the box's solver object only.)
 
