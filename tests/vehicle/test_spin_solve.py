@@ -67,9 +67,9 @@ def reference_spins(sim, w0, brake):
         r, nt, m = wh.radius[i], wh.ntire[i], wh.inertia[i] / DT
         d = vfloor(vx, wh.v_low)
 
-        def g(w):
+        def g(w, Fz=Fz, vx=vx, alpha=alpha, r=r, nt=nt, m=m, d=d, w_start=w0[i], b=brake[i]):
             Fx, _, My = force(p, Fz / nt, (w * r - vx) / d, alpha, vx)
-            return m * (w - w0[i]) - (-r * nt * Fx + nt * My) + brake[i]
+            return m * (w - w_start) - (-r * nt * Fx + nt * My) + b
         out.append(bisect_root(g, 0.0, 2.0 * w0[i]))
     return np.array(out)
 
