@@ -14,7 +14,9 @@ per step, and the ratios.
 
 The solve times are CPU seconds of this process (less disturbed by other jobs than wall seconds on a
 shared machine), the whole runs print both; quote the load average (printed) beside them and compare
-only the ratios measured in one run.
+only the ratios measured in one run. A 3-D grid's fused solve runs on numba's threads
+(:mod:`tanksim_vof.mgplanes`), whose CPU seconds count every thread: for it a last line compares, in
+wall seconds, the threaded solve with the lexicographic fused solve (``MultigridPCG.blocks = False``).
 
 Measured on the shared 2-core machine (load average ~6, other benchmarks running; ``--repeat 3 --full``):
 
@@ -31,9 +33,9 @@ per-iteration ratio varied between runs under load (128x56: 2.5-3.6, 64x24x28: 1
 
 These figures are at the relative residual 1e-11 on either grid, the default then; 3-D grids now default
 to 1e-9 (``tanksim_vof.multigrid.RTOL_3D``): 64x24x28 17.1 instead of 21.1 iterations per captured solve
-(the case's first 1 s; the whole 2 s run 17.6 instead of 21.5 per step), and their iterations' reductions
-run in eight partial sums (``MultigridPCG.lanes``): 1.04-1.07x faster per solve at the same tolerance
-(captured systems, old and new alternately, load ~1.7).
+(the case's first 1 s; the whole 2 s run 17.6 instead of 21.5 per step). Eight-lane partial sums in the
+3-D iterations' reductions gave 1.04-1.07x per solve (captured systems, load ~1.7); the threaded solve
+replaced them.
 """
 
 from __future__ import annotations
@@ -79,14 +81,33 @@ def capture(grid: str, t_end_s: float, dt_s: float = 0.01) -> list:
     return systems
 
 
-def time_solves(mg, systems) -> tuple[float, int]:
-    """Wall seconds and PCG iterations of solving every captured system once."""
+def time_solves(mg, systems, clock=time.process_time) -> tuple[float, int]:
+    """Seconds (``clock``: CPU by default) and PCG iterations of solving every captured system once."""
     its = 0
     xs = [x.copy() for _, _, x in systems]
-    t0 = time.process_time()
+    t0 = clock()
     for (rho, rhs, _), x in zip(systems, xs):
         its += mg.solve(rho, rhs, x)
-    return time.process_time() - t0, its
+    return clock() - t0, its
+
+
+def time_threads(grid, systems, spacing, repeat) -> None:
+    """A 3-D grid's default solve on numba's threads (:mod:`tanksim_vof.mgplanes`) against the lexicographic
+    fused solve, alternately, in wall seconds: the medians, their ratio and the iterations per solve."""
+    from tanksim_vof.multigrid import MultigridPCG
+    shape = systems[0][0].shape
+    forms = {"lexicographic": MultigridPCG(shape, spacing), "threads": MultigridPCG(shape, spacing)}
+    forms["lexicographic"].blocks = False
+    times = {k: [] for k in forms}
+    its = {}
+    for _ in range(repeat):
+        for k, mg in forms.items():
+            t, its[k] = time_solves(mg, systems, time.perf_counter)
+            times[k].append(t)
+    n = len(systems)
+    tl, tt = statistics.median(times["lexicographic"]), statistics.median(times["threads"])
+    print(f"{grid:>10} wall ms per solve: lexicographic {1e3 * tl / n:.3f} ({its['lexicographic'] / n:.1f} it), "
+          f"threads {1e3 * tt / n:.3f} ({its['threads'] / n:.1f} it): ratio {tl / tt:.2f}", flush=True)
 
 
 def full_run(grid: str, t_end_s: float, fused: bool, dt_s: float = 0.01) -> tuple[float, float, float, int, float]:
@@ -144,6 +165,8 @@ def main(argv=None):
               f"{1e6 * tr / its[False]:9.1f} {1e6 * tf / its[True]:11.1f} {tr / tf:6.2f} {dx:12.1e}", flush=True)
         if its[False] != its[True]:
             print(f"{'':>10} iterations per solve: reference {its[False] / n:.2f}, fused {its[True] / n:.2f}")
+        if forms[True].blocks:
+            time_threads(grid, systems, b.grid.spacing, args.repeat)
     if args.full:
         print(f"load average {os.getloadavg()[0]:.2f}")
         print(f"{'grid':>10} {'sim s':>6} {'steps':>6} {'it/step':>7} {'wall s ref':>10} {'fused':>6} {'ratio':>5} "

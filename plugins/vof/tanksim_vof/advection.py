@@ -34,7 +34,7 @@ indicator, and after each sweep their groups' fractions brought back into [0, 1]
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .plic import VOF_EPS, plane_alphas, plane_volume, youngs_normals
 
@@ -49,21 +49,17 @@ def sweep(f, cc, cour, axis, m, alpha, flux):
     dj = 1 if axis == 1 else 0
     dk = 1 if axis == 2 else 0
     fx, fy, fz = cour.shape
-    for i in range(fx):
+    for i in prange(fx):
         for j in range(fy):
             for k in range(fz):
                 flux[i, j, k] = 0.0
                 c = cour[i, j, k]
                 if c == 0.0:
                     continue
-                if c > 0.0:
-                    i0 = i - di
-                    j0 = j - dj
-                    k0 = k - dk
-                else:
-                    i0 = i
-                    j0 = j
-                    k0 = k
+                up = 1 if c > 0.0 else 0   # the donor: the cell below the face if the flow is upward
+                i0 = i - up * di   # (one expression: a threaded copy's prange index keeps one integer type)
+                j0 = j - up * dj
+                k0 = k - up * dk
                 if i0 < 0 or j0 < 0 or k0 < 0 or i0 >= nx or j0 >= ny or k0 >= nz:
                     continue  # wall face (its Courant number is zero anyway)
                 fd = f[i0, j0, k0]
@@ -90,7 +86,7 @@ def sweep(f, cc, cour, axis, m, alpha, flux):
                     a = a - md * (1.0 - ac)
                 vol = plane_volume(m0, m1, m2, a)
                 flux[i, j, k] = c * vol
-    for i in range(nx):
+    for i in prange(nx):
         for j in range(ny):
             for k in range(nz):
                 c_lo = cour[i, j, k]
@@ -165,7 +161,7 @@ def sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
 @njit(cache=True)
 def indicator(f, cc):
     nx, ny, nz = f.shape
-    for i in range(nx):
+    for i in prange(nx):
         for j in range(ny):
             for k in range(nz):
                 cc[i, j, k] = 1.0 if f[i, j, k] > 0.5 else 0.0

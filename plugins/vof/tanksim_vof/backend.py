@@ -62,6 +62,7 @@ from .pressure import ExactProjection, SplitProjection, effective_pressure
 from .surface import surface_mesh
 from .cutcells import bulkhead_aligned_cells, cut_courant_factors, width_inertia_kgm2
 from .merging import kernel_args as merging_kernel_args
+from . import threads
 from .step_kernels import advect_transport, predict_all, properties, scan_fields
 from .walls import WALL_MODELS
 
@@ -270,6 +271,11 @@ class VofBackend(FluidBackend):
         # the step kernels' flags and the cut-cell arrays they take (1-element stand-ins for the box)
         self._solve = np.array([a in self.comps for a in range(3)])
         self._sweep_axes = np.array([not flat for flat in self.vof.flat])
+        # 3-D grids: the predictor and the transport on numba's threads (bit-identical to the serial kernels,
+        # which the 2-D grids keep: there the threads do not pay, measured on the 128x56 x-z case)
+        three_d = self.grid.dim == 3
+        self._advect_transport = threads.advect_transport if three_d else advect_transport
+        self._predict_all = threads.predict_all if three_d else predict_all
         none = np.zeros((1, 1, 1))
         self._cut_args = (self._theta,) + (self.geo.apertures + self._acour if self.geo is not None else (none,) * 6)
         self._merge_args = merging_kernel_args(None if self.geo is None else self.geo.merging)
@@ -404,10 +410,10 @@ class VofBackend(FluidBackend):
             vof = self.vof
             parity = vof.parity
             vof.parity ^= 1
-            advect_transport(self.f, self.u, self.v, self.w, self.us, self.vs, self.ws, *self.mq, *self.bnd, vof.cc,
-                             vof.m, vof.alpha, *vof.cour, *vof.flux, self.h, dt, self.rho_liq, self.rho_air, parity,
-                             self._sweep_axes, self._solve, self.geo is not None, *self._cut_args, *self._merge_args,
-                             self._merge_counts)
+            self._advect_transport(self.f, self.u, self.v, self.w, self.us, self.vs, self.ws, *self.mq, *self.bnd,
+                                   vof.cc, vof.m, vof.alpha, *vof.cour, *vof.flux, self.h, dt, self.rho_liq,
+                                   self.rho_air, parity, self._sweep_axes, self._solve, self.geo is not None,
+                                   *self._cut_args, *self._merge_args, self._merge_counts)
             if self.geo is not None:  # what reached the closed faces: the walls' share of the momentum (loads)
                 mc = self._merge_counts
                 if mc[0]:
@@ -424,9 +430,9 @@ class VofBackend(FluidBackend):
 
     def _predict(self, G, al, om, dt):
         """``predictor``: u* into us, vs, ws, then swapped with u, v, w."""
-        predict_all(self.u, self.v, self.w, self.us, self.vs, self.ws, self.rho, self.mu, self.h, self.ext,
-                    self.walls.tangential_sign, G, al, om, dt, bool(self._solve[0]), bool(self._solve[1]),
-                    self.momentum_advection != "consistent")
+        self._predict_all(self.u, self.v, self.w, self.us, self.vs, self.ws, self.rho, self.mu, self.h, self.ext,
+                          self.walls.tangential_sign, G, al, om, dt, bool(self._solve[0]), bool(self._solve[1]),
+                          self.momentum_advection != "consistent")
         comps = self.comps
         if 0 in comps:
             self.u, self.us = self.us, self.u

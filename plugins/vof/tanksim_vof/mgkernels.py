@@ -8,10 +8,9 @@ the whole hierarchy lives in flat buffers (``TX``, ``TY``, ``TZ`` face coefficie
 with shape ``shp[l]`` and coarsening ratio ``rat[l]`` to level l + 1, so that one call sets up the
 coefficients (:func:`setup_coefficients`), one factorises the coarsest level (:func:`factor_coarse`,
 a band Cholesky in lexicographic order, half-bandwidth ny nz) and one runs every PCG iteration
-(:func:`pcg_solve`) with no Python in between and no allocation. Every sum runs in one thread in a
-fixed order (index order; on 3-D grids the iterations' reductions in the eight partial sums of
-:func:`dot8` and d . A d per line in :func:`operator_dot`, 4-7 % less time per solve on 64x24x28): the
-results do not depend on the thread count or the CPU and are bit-identical run to run.
+(:func:`pcg_solve`) with no Python in between and no allocation. Every sum runs in one thread in
+index order: the results do not depend on the thread count or the CPU and are bit-identical run to
+run. 3-D grids run the same hierarchy with :mod:`tanksim_vof.mgplanes`'s threaded iteration.
 """
 
 from __future__ import annotations
@@ -535,148 +534,6 @@ def deflate_dot(zf, rf, label, count, sums):
 
 
 @njit(cache=True)
-def sum8(af):
-    """sum(af) (flat) in :func:`dot8`'s order."""
-    n = af.shape[0]
-    top = n - n % 8
-    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = 0.0
-    for i in range(0, top, 8):
-        s0 += af[i]
-        s1 += af[i + 1]
-        s2 += af[i + 2]
-        s3 += af[i + 3]
-        s4 += af[i + 4]
-        s5 += af[i + 5]
-        s6 += af[i + 6]
-        s7 += af[i + 7]
-    s = ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
-    for i in range(top, n):
-        s += af[i]
-    return s
-
-
-@njit(cache=True)
-def dot8(a, b):
-    """sum(a * b) over two C-contiguous arrays of one shape in eight partial sums: term n of the first
-    n - n % 8 into sum n % 8, combined as ((0 + 1) + (2 + 3)) + ((4 + 5) + (6 + 7)), then the rest in index
-    order. A fixed order (independent of threads and CPU) whose eight add chains run side by side: ~1.5x
-    faster than :func:`dot` on 64x24x28. Used by the 3-D solve only (``lanes``): 2-D results stay as
-    they were."""
-    af = a.ravel()
-    bf = b.ravel()
-    n = af.shape[0]
-    top = n - n % 8
-    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = 0.0
-    for i in range(0, top, 8):
-        s0 += af[i] * bf[i]
-        s1 += af[i + 1] * bf[i + 1]
-        s2 += af[i + 2] * bf[i + 2]
-        s3 += af[i + 3] * bf[i + 3]
-        s4 += af[i + 4] * bf[i + 4]
-        s5 += af[i + 5] * bf[i + 5]
-        s6 += af[i + 6] * bf[i + 6]
-        s7 += af[i + 7] * bf[i + 7]
-    s = ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
-    for i in range(top, n):
-        s += af[i] * bf[i]
-    return s
-
-
-@njit(cache=True)
-def cg_update8(x, r, d, q, alpha):
-    """:func:`cg_update` returning |r|^2 in :func:`dot8`'s order (one pass)."""
-    xf = x.ravel()
-    rf = r.ravel()
-    df = d.ravel()
-    qf = q.ravel()
-    n = xf.shape[0]
-    top = n - n % 8
-    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = 0.0
-    for i in range(0, top, 8):
-        xf[i] += alpha * df[i]
-        r0 = rf[i] - alpha * qf[i]
-        rf[i] = r0
-        s0 += r0 * r0
-        xf[i + 1] += alpha * df[i + 1]
-        r1 = rf[i + 1] - alpha * qf[i + 1]
-        rf[i + 1] = r1
-        s1 += r1 * r1
-        xf[i + 2] += alpha * df[i + 2]
-        r2 = rf[i + 2] - alpha * qf[i + 2]
-        rf[i + 2] = r2
-        s2 += r2 * r2
-        xf[i + 3] += alpha * df[i + 3]
-        r3 = rf[i + 3] - alpha * qf[i + 3]
-        rf[i + 3] = r3
-        s3 += r3 * r3
-        xf[i + 4] += alpha * df[i + 4]
-        r4 = rf[i + 4] - alpha * qf[i + 4]
-        rf[i + 4] = r4
-        s4 += r4 * r4
-        xf[i + 5] += alpha * df[i + 5]
-        r5 = rf[i + 5] - alpha * qf[i + 5]
-        rf[i + 5] = r5
-        s5 += r5 * r5
-        xf[i + 6] += alpha * df[i + 6]
-        r6 = rf[i + 6] - alpha * qf[i + 6]
-        rf[i + 6] = r6
-        s6 += r6 * r6
-        xf[i + 7] += alpha * df[i + 7]
-        r7 = rf[i + 7] - alpha * qf[i + 7]
-        rf[i + 7] = r7
-        s7 += r7 * r7
-    s = ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
-    for i in range(top, n):
-        xf[i] += alpha * df[i]
-        rf[i] -= alpha * qf[i]
-        s += rf[i] * rf[i]
-    return s
-
-
-@njit(cache=True)
-def deflate_dot8(zf, rf, label, count, sums):
-    """:func:`deflate_dot` with the mean (no cut cells) and the dot in :func:`dot8`'s order."""
-    if label.shape[0] != 0:
-        deflate(zf, label, count, sums)
-    else:
-        m = sum8(zf) / zf.shape[0]
-        for n in range(zf.shape[0]):
-            zf[n] -= m
-    return dot8(rf, zf)
-
-
-@njit(cache=True)
-def operator_dot(tx, ty, tz, x, out):
-    """out = A x (:func:`operator_fast`, the same values) and returns x . out in the same pass: one
-    partial sum per line (i, j) in ascending k, the line sums added in index order (a fixed order whose
-    line chains overlap), which saves CG's separate pass for d . A d (the 3-D solve)."""
-    nx, ny, nz = x.shape
-    total = 0.0
-    for i in range(nx):
-        for j in range(ny):
-            line = 0.0
-            for k in range(nz):
-                xc = x[i, j, k]
-                s = 0.0
-                if i < nx - 1:
-                    s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
-                if i > 0:
-                    s += tx[i, j, k] * (xc - x[i - 1, j, k])
-                if j < ny - 1:
-                    s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
-                if j > 0:
-                    s += ty[i, j, k] * (xc - x[i, j - 1, k])
-                if k < nz - 1:
-                    s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
-                if k > 0:
-                    s += tz[i, j, k] * (xc - x[i, j, k - 1])
-                out[i, j, k] = s
-                line += xc * s
-            total += line
-    return total
-
-
-@njit(cache=True)
 def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z):
     """z = M^{-1} r: one symmetric V-cycle (level 0 works on r and z themselves)."""
     nlev = shp.shape[0]
@@ -711,11 +568,10 @@ def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, 
 
 @njit(cache=True)
 def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, omega, sweeps, tmp,
-              b, x, r, z, q, d, rtol, max_iter, lanes=False):
+              b, x, r, z, q, d, rtol, max_iter):
     """Solve A x = b in place on x (the initial guess) by V-cycle-preconditioned CG, stopping at
     |r| <= rtol |b|. Returns the iterations, or -1 without convergence after max_iter (r holds the
-    last residual). ``lanes``: the iterations' reductions in :func:`dot8`'s order and d . A d in the
-    operator's pass (:func:`operator_dot`), else in index order as :func:`dot`."""
+    last residual). The reductions in index order (:func:`dot`)."""
     tx = _faces(TX, of, shp, 0, 0)
     ty = _faces(TY, of, shp, 0, 1)
     tz = _faces(TZ, of, shp, 0, 2)
@@ -729,27 +585,17 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     if np.sqrt(dot(r, r)) <= tol:
         return 0
     vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z)
-    if lanes:
-        rz = deflate_dot8(z.ravel(), r.ravel(), label, count, sums)
-    else:
-        rz = deflate_dot(z.ravel(), r.ravel(), label, count, sums)
+    rz = deflate_dot(z.ravel(), r.ravel(), label, count, sums)
     d[:] = z
     df, zf = d.ravel(), z.ravel()
     for it in range(1, max_iter + 1):
-        if lanes:
-            alpha = rz / operator_dot(tx, ty, tz, d, q)
-            rr = cg_update8(x, r, d, q, alpha)
-        else:
-            operator_fast(tx, ty, tz, d, q)
-            alpha = rz / dot(d, q)
-            rr = cg_update(x, r, d, q, alpha)
+        operator_fast(tx, ty, tz, d, q)
+        alpha = rz / dot(d, q)
+        rr = cg_update(x, r, d, q, alpha)
         if rr <= tol * tol:
             return it
         vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z)
-        if lanes:
-            rz_new = deflate_dot8(z.ravel(), r.ravel(), label, count, sums)
-        else:
-            rz_new = deflate_dot(z.ravel(), r.ravel(), label, count, sums)
+        rz_new = deflate_dot(z.ravel(), r.ravel(), label, count, sums)
         beta = rz_new / rz
         for n in range(df.shape[0]):
             df[n] = df[n] * beta + zf[n]

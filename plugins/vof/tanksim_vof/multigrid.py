@@ -48,7 +48,10 @@ Implementation: the level hierarchy lives in flat buffers and each solve is thre
 calls (:mod:`tanksim_vof.mgkernels`: the coefficients of every level, the coarsest
 factorisation, every PCG iteration with its V-cycles and deflations), with no Python
 per iteration and no allocation per step; the pre-smoothing sweep (from zero) restricts
-its residual in the same pass. ``fused=False`` keeps the earlier level-by-level Python
+its residual in the same pass. On a 3-D grid the PCG iterations run on numba's threads
+(:mod:`tanksim_vof.mgplanes`: Gauss-Seidel in two blocks of x-planes, plane-wise sums; results
+independent of the thread count; 1.5x faster per solve than the lexicographic iteration on 2
+threads, the same iterations). ``fused=False`` keeps the earlier level-by-level Python
 driver with a dense LAPACK Cholesky as a reference: the same iterations and the same
 solution to round-off, ~3x slower per iteration on 128x56 and ~2.4x on 64x24x28 as measured
 on a loaded machine (benchmarks/bench_multigrid.py).
@@ -63,6 +66,7 @@ from tanksim.fluid.contract import FluidBackendError
 from tanksim.validation import require_in_range
 
 from . import mgkernels as K
+from .mgplanes import block_levels, pcg_solve_blocks
 from .mgkernels import (apply_operator, coarsen_coefficients, cg_update, dot, fine_coefficients, gauss_seidel,
                         inverse_diagonal, prolong_add, restrict_residual)
 
@@ -115,9 +119,9 @@ class MultigridPCG:
             rtol = RTOL_2D if min(shape) == 1 else RTOL_3D
         require_in_range("rtol", rtol, 1e-16, 1e-3)
         self.rtol = float(rtol)
-        #: the fused 3-D solve's reductions in eight partial sums (:func:`tanksim_vof.mgkernels.dot8`); 2-D
-        #: grids keep index order, so their results stay bit for bit as they were
-        self.lanes = min(shape) > 1
+        #: 3-D grids: the fused solve in blocks of planes on numba's threads (:mod:`tanksim_vof.mgplanes`; its
+        #: results do not depend on the thread count); 2-D grids keep the lexicographic solve, bit for bit
+        self.blocks = min(shape) > 1 and self.sweeps == 1
         self.max_iter = int(max_iter)
         self.fused = bool(fused)
         shapes, ratios = _hierarchy(shape)
@@ -160,9 +164,12 @@ class MultigridPCG:
         self._q = np.zeros(shape)
         self._d = np.zeros(shape)
         self._tmp = np.zeros(shape[2])  # one line of the backward sweep
+        self._tmp2 = np.zeros((2, shape[2]))   # one line per block (mgplanes)
+        self._psum = np.zeros(shape[0])   # one sum per x-plane (mgplanes)
         cs = self.levels[-1].shape
         self._coarse_n = int(np.prod(cs))
         self._lb = np.zeros((self._coarse_n, cs[1] * cs[2] + 1))
+        self._nblock = block_levels(shapes[:-1]) if self.blocks else 0
         idx = np.arange(self._coarse_n).reshape(cs)
         self._coarse_pairs = []
         for ax, t in enumerate(("tx", "ty", "tz")):
@@ -255,9 +262,15 @@ class MultigridPCG:
         if self.geometry is not None and self._coarse_pins is None:
             self._coarse_matrix()
         K.factor_coarse(self._shp, self._of, T[0], T[1], T[2], self._pins, self._empty, self._lb)
-        it = K.pcg_solve(self._shp, self._rat, self._of, self._oc, T[0], T[1], T[2], self._DINV, self._B, self._X,
-                         self._lb, self._label, self._count, self._sums, self.omega, self.sweeps, self._tmp, b, x,
-                         self._r, self._z, self._q, self._d, self.rtol, self.max_iter, self.lanes)
+        if self.blocks:
+            it = pcg_solve_blocks(self._shp, self._rat, self._of, self._oc, T[0], T[1], T[2], self._DINV, self._B,
+                                  self._X, self._lb, self._label, self._count, self._sums, self.omega, self._tmp,
+                                  self._tmp2, b, x, self._r, self._z, self._q, self._d, self._psum, self.rtol,
+                                  self.max_iter, self._nblock)
+        else:
+            it = K.pcg_solve(self._shp, self._rat, self._of, self._oc, T[0], T[1], T[2], self._DINV, self._B,
+                             self._X, self._lb, self._label, self._count, self._sums, self.omega, self.sweeps,
+                             self._tmp, b, x, self._r, self._z, self._q, self._d, self.rtol, self.max_iter)
         if it < 0:
             self._fail(b)
         self.iterations = it

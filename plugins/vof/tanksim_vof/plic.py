@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 VOF_EPS = 1.0e-12
 """Cells with f <= VOF_EPS are empty and f >= 1 - VOF_EPS are full for the geometry."""
@@ -173,7 +173,7 @@ def youngs_normals(f, m):
     Neighbours outside the domain are mirrored (walls).
     """
     nx, ny, nz = f.shape
-    for i in range(nx):
+    for i in prange(nx):
         for j in range(ny):
             for k in range(nz):
                 if not is_interface(f[i, j, k]):
@@ -215,7 +215,7 @@ def youngs_normals(f, m):
 def plane_alphas(f, m, alpha):
     """Plane constants alpha (nx, ny, nz) of the interface cells for normals m."""
     nx, ny, nz = f.shape
-    for i in range(nx):
+    for i in prange(nx):
         for j in range(ny):
             for k in range(nz):
                 fc = f[i, j, k]

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from numba import njit, prange
 
 from .advection import indicator, sweep, sweep_cut
 from .merging import anchor_indicator, redistribute
@@ -102,7 +102,7 @@ def _predict_axis(ax, u, v, w, out, rho, mu, h, ext, sgn, G, alph, om, dt, base,
     y0 = 0.5 * ext[1]
     z0 = 0.5 * ext[2]
     g_ax = G[ax]
-    for i in range(ea0, fs[0] - ea0):
+    for i in prange(ea0, fs[0] - ea0):   # a range in the serial kernels; every face on its own
         li = i - ea0
         r0 = (i + (0.0 if ax == 0 else 0.5)) * h0 - x0
         if n[0] == 1:

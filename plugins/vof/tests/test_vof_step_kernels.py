@@ -1,10 +1,12 @@
-"""The fused step kernels (tanksim_vof.step_kernels) equal the reference kernels bit for bit, and a run repeats.
+"""The fused step kernels (tanksim_vof.step_kernels) and their threaded copies (tanksim_vof.threads) equal
+the reference kernels bit for bit, and a run repeats.
 
 The fused kernels promise the reference kernels' arithmetic in the same order, so on random fields
 (random velocities, fractions, densities, viscosities and a rotating, accelerating frame, so that
-every term is non-zero) the results must be *equal*, not merely close; and two runs of the backend
-from the same start give identical loads and fields (no threads, no fastmath, no uninitialised
-buffers).
+every term is non-zero) the results must be *equal*, not merely close; the threaded copies compute
+every cell and face as the serial kernels do, on 1 thread or 2 alike. Two runs of the backend from the
+same start give identical loads and fields (no fastmath, no uninitialised buffers, no order that
+depends on the threads).
 """
 
 from types import SimpleNamespace
@@ -18,8 +20,23 @@ from tanksim_vof.advection import VofAdvection
 from tanksim_vof.merging import kernel_args as merging_kernel_args
 from tanksim_vof.momentum import (face_momentum, face_momentum_cut, face_velocity_cut, predict_component,
                                   transport_sweep)
-from tanksim_vof.step_kernels import advect_transport, predict_all, scan_fields
+from tanksim_vof import step_kernels, threads
+from tanksim_vof.step_kernels import scan_fields
 from vof_case import TANK
+
+# the serial kernels, and the threaded copies on numba's default thread count and on one thread
+KERNELS = {"serial": (step_kernels, None), "threads": (threads, None), "threads-1": (threads, 1)}
+
+
+@pytest.fixture(params=sorted(KERNELS))
+def kernels(request):
+    """The kernel module to test (advect_transport, predict_all), with numba's thread count set for it."""
+    import numba
+    module, n = KERNELS[request.param]
+    before = numba.get_num_threads()
+    numba.set_num_threads(n or before)
+    yield module
+    numba.set_num_threads(before)
 
 SHAPES = {"xz": ((12, 1, 9), 1), "yz": ((1, 10, 7), 0), "3d": ((6, 5, 7), -1)}
 
@@ -38,7 +55,7 @@ def _fields(shape, seed):
 
 @pytest.mark.parametrize("plane", sorted(SHAPES))
 @pytest.mark.parametrize("advect", [False, True])
-def test_predict_all_equals_predict_component(plane, advect):
+def test_predict_all_equals_predict_component(plane, advect, kernels):
     shape, flat = SHAPES[plane]
     rng, u, v, w, f, rho, mu = _fields(shape, 1)
     h = np.array([0.3, 0.2, 0.15])
@@ -55,14 +72,14 @@ def test_predict_all_equals_predict_component(plane, advect):
         base = ref[a] if not advect else (u, v, w)[a]
         predict_component(a, u, v, w, ref[a], rho, mu, h, ext, sgn, G, al, om, dt, base, advect)
     new = [s.copy() for s in start]
-    predict_all(u, v, w, *new, rho, mu, h, ext, sgn, G, al, om, dt, 0 in comps, 1 in comps, advect)
+    kernels.predict_all(u, v, w, *new, rho, mu, h, ext, sgn, G, al, om, dt, 0 in comps, 1 in comps, advect)
     for a in comps:
         assert np.array_equal(new[a], ref[a]), f"component {a}: max diff {np.abs(new[a] - ref[a]).max():.3e}"
 
 
 @pytest.mark.parametrize("plane", sorted(SHAPES))
 @pytest.mark.parametrize("cut", [False, True])
-def test_advect_transport_equals_the_per_sweep_loop(plane, cut):
+def test_advect_transport_equals_the_per_sweep_loop(plane, cut, kernels):
     """One call of advect_transport = the per-sweep Python loop of VofAdvection.sweeps + transport_sweep
     (+ face_velocity_cut on cut cells), on random fields with an interface."""
     shape, flat = SHAPES[plane]
@@ -104,9 +121,10 @@ def test_advect_transport_equals_the_per_sweep_loop(plane, cut):
     work = VofAdvection(shape, 2 if flat >= 0 else 3, None)
     none = np.zeros((1, 1, 1))
     cut_args = (theta,) + (aps + tuple(np.zeros_like(q) for q in vel) if cut else (none,) * 6)
-    advect_transport(new_f, u, v, w, *new_q, *new_m, *new_b, work.cc, work.m, work.alpha, *work.cour, *work.flux, h,
-                     dt, rl, ra, 0, np.array([a in comps for a in range(3)]), np.array([a in comps for a in range(3)]),
-                     cut, *cut_args, *merging_kernel_args(None), np.zeros(3))
+    solve = np.array([a in comps for a in range(3)])
+    kernels.advect_transport(new_f, u, v, w, *new_q, *new_m, *new_b, work.cc, work.m, work.alpha, *work.cour,
+                             *work.flux, h, dt, rl, ra, 0, solve, solve, cut, *cut_args, *merging_kernel_args(None),
+                             np.zeros(3))
     assert np.array_equal(new_f, ref_f)
     assert not np.array_equal(new_f, f)
     for a in comps:
