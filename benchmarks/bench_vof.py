@@ -18,21 +18,39 @@ per second (cells x steps / wall s), wall seconds per simulated second and milli
 step. The first call compiles the numba kernels (cached on disk); a warm-up run on a small grid
 is done first so compile time is not counted.
 
-Measured on the 2-core machine with the fused step kernels, the fused multigrid solve, the merged small
-cut cells and the 3-D grids' tolerance (``--repeat 3``, medians; load average 0.4-0.9, a quiet machine):
+Measured on the 2-core machine with the 3-D grids on numba's two threads (``--repeat 3``, medians; load
+average 0.8-1.4, a quiet machine):
 
     tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
-     box     128x56    xz   mgcg    8.0    10.28   4080     2.52   2.845e+06     1.28   16.6     44596   10008.8   6.6e-14
-     box      64x64    yz   mgcg    4.0     1.17    879     1.34   3.064e+06     0.29   14.6     29514  -10543.6   4.9e-14
-circular      64x64    yz   mgcg    4.0     1.56    901     1.74   2.359e+06     0.39    nan     30185  -10456.7  -3.5e-14
-     box   64x24x28   3-D   mgcg    2.0    10.13    517    19.60   2.194e+06     5.07   17.6     44428   29921.7   1.4e-13
-     box   64x24x28   3-D  split    2.0     6.59    890     7.40   5.809e+06     3.29    nan    100121   30951.6   4.4e-13
+     box     128x56    xz   mgcg    8.0    10.11   4080     2.48   2.892e+06     1.26   16.6     44596   10008.8   6.6e-14
+     box      64x64    yz   mgcg    4.0     1.56    879     1.78   2.303e+06     0.39   14.6     29514  -10543.6   4.9e-14
+circular      64x64    yz   mgcg    4.0     1.46    901     1.62   2.521e+06     0.37    nan     30185  -10456.7  -3.5e-14
+     box   64x24x28   3-D   mgcg    2.0     6.95    517    13.45   3.197e+06     3.48   17.6     44428   29921.7   9.7e-14
+     box   64x24x28   3-D  split    2.0     5.08    890     5.71   7.533e+06     2.54    nan    100121   30951.6   4.4e-13
 
-The round before (the same table, load 0.2-0.9, the 3-D grids at rtol 1e-11): 10.77, 1.21, 1.88, 11.97 (21.5
-PCG iterations per step) and 7.93 s. At the start of that session, before the fused kernels and the merged
+The 3-D rows on threads (``tanksim_vof.threads``, ``tanksim_vof.mgplanes``): the momentum predictor and
+the VOF and momentum sweeps are threaded copies of the serial kernels (every cell and face computed as
+there: bit-identical), and the pressure solve's Gauss-Seidel runs in two blocks of x-planes side by side
+and their separator plane, a fixed cell order (the same 17.6 iterations per step; F max, F mean to the
+8 decimals printed: 44428.27344623 N, 29921.72368219 N, as the lexicographic solve; the volume error 9.7e-14
+instead of 1.4e-13). The 3-D exact case alternately on 2 and 1 threads (``numba.set_num_threads``, three
+rounds, load 1.3-1.4): 6.79 / 6.12 / 6.57 s against 9.12 / 9.34 / 8.72 s, medians 6.57 vs 9.12 s (1.39x),
+every result identical on 1 and 2 threads. The 1-thread run is faster than the serial code before (10.13 s)
+because the threaded predictor's loops compile better (1.4 -> 0.6 ms per step at 2 threads). The
+``--profile 64x24x28`` phases at 2 threads, before -> after (ms per step, load ~1): projection 11.6 -> 8.6-9.0
+(fine-level Gauss-Seidel, restriction, prolongation and CG's vector operations in the two blocks; the
+coarser levels below 4096 cells stay serial), advection 3.7 -> 2.9, predictor 1.46 -> 0.58. The 2-D grids
+keep the serial kernels and the lexicographic solve (threads measured on 128x56 x-z: 12.78 / 9.58 s
+against 10.59 / 10.47 s, no gain; its projection is most of a step), so their results are bit for bit as
+before (4080 steps, F max 44596.09213922 N, F mean 10008.79980940 N). A first, plane-zebra order (even
+planes, then odd) took 22 instead of 20 iterations per solve on a captured-like system and gained 1.17x;
+the block order keeps the iterations.
+
+The round before (serial, load 0.4-0.9): 10.28, 1.17, 1.56, 10.13 and 6.59 s; before that (load 0.2-0.9,
+the 3-D grids at rtol 1e-11) 10.77, 1.21, 1.88, 11.97 (21.5 PCG iterations per step) and 7.93 s. At the start of that session, before the fused kernels and the merged
 cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.4x now.
 OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 9.7x
-this. The 3-D exact projection: 10.13 s (8 s was the aim; 56.8 s under load ~6 before the fused kernels). The
+this. The 3-D exact projection: 6.95 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
 circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
 the small cut cells were merged, ``tanksim_vof.merging``; ``benchmarks/bench_cutcells.py`` compares the
 two step bounds in one run). ("PCG it" is counted by the box's solver object only.)
@@ -132,11 +150,13 @@ beside it and did not pay, measured on 64x24x28 systems captured from this case:
   ~0.19 ms each) with hoisted bounds and unconditional loads: the same time. Eight-lane partial sums in
   the dot products and d . A d in the operator's pass take 4-7 % off a 64x24x28 solve, but on 2-D grids
   they move results (the 128x56 case's violent late phase amplifies the round-off: 4886 steps instead of
-  4080 and 14.3 s), so they run on 3-D grids only (``MultigridPCG.lanes``; the figures above).
+  4080 and 14.3 s), so they ran on 3-D grids only (the figures of that round; the threaded solve's
+  plane-ordered sums replaced them).
 
 The 3-D exact projection's peak force equals the 2-D model's (44.4 vs 44.6 kN) where the split solver's
-carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load and 3.6x
-in the run above (loads swinging; the split's 2.5 ms steps have no pressure iterations).
+carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load, 3.6x in
+a run with loads swinging, and 1.37x in the table at the top (the split's 2.5 ms steps have no pressure
+iterations).
 """
 
 from __future__ import annotations

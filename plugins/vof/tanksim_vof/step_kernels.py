@@ -15,7 +15,9 @@ numpy checks of the backend), so the results are bit-identical; what changes is 
   volume) in one pass, without numpy temporaries.
 
 Kernels are ``@njit(cache=True)`` without fastmath (bit-for-bit deterministic), serial: on the
-2-core machine a 7168-cell x-z grid is too small for threads to pay.
+2-core machine a 7168-cell x-z grid is too small for threads to pay. Their cell loops are written
+with ``prange`` (a ``range`` here), so that :mod:`tanksim_vof.threads` can compile threaded copies
+for 3-D grids, which give the same numbers.
 """
 
 from __future__ import annotations
