@@ -18,6 +18,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .mgflat import (gs_backward_xz, gs_backward_yz, gs_zero_restrict_xz, gs_zero_restrict_yz, operator_xz,
+                     operator_yz)
+
 
 @njit(cache=True, error_model="numpy")  # rho > 0: no zero-division check, so the loops vectorise
 def fine_coefficients(rho, h, tx, ty, tz):
@@ -533,6 +536,39 @@ def deflate_dot(zf, rf, label, count, sums):
     return s
 
 
+@njit(cache=True, inline="always")
+def _zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc):
+    """:func:`gs_zero_restrict`, by :mod:`tanksim_vof.mgflat`'s kernel on a 2-D grid (the same numbers)."""
+    if x.shape[1] == 1:
+        gs_zero_restrict_xz(tx, tz, dinv, b, x, r0, r2, rc)
+    elif x.shape[0] == 1:
+        gs_zero_restrict_yz(ty, tz, dinv, b, x, r1, r2, rc)
+    else:
+        gs_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc)
+
+
+@njit(cache=True, inline="always")
+def _backward(tx, ty, tz, dinv, b, x, tmp):
+    """:func:`gs_backward`, by :mod:`tanksim_vof.mgflat`'s kernel on a 2-D grid (the same numbers)."""
+    if x.shape[1] == 1:
+        gs_backward_xz(tx, tz, dinv, b, x, tmp)
+    elif x.shape[0] == 1:
+        gs_backward_yz(ty, tz, dinv, b, x, tmp)
+    else:
+        gs_backward(tx, ty, tz, dinv, b, x, tmp)
+
+
+@njit(cache=True, inline="always")
+def _operator(tx, ty, tz, x, out):
+    """:func:`operator_fast`, by :mod:`tanksim_vof.mgflat`'s kernel on a 2-D grid (the same numbers)."""
+    if x.shape[1] == 1:
+        operator_xz(tx, tz, x, out)
+    elif x.shape[0] == 1:
+        operator_yz(ty, tz, x, out)
+    else:
+        operator_fast(tx, ty, tz, x, out)
+
+
 @njit(cache=True)
 def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z):
     """z = M^{-1} r: one symmetric V-cycle (level 0 works on r and z themselves)."""
@@ -546,7 +582,7 @@ def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, 
         x[:] = 0.0
         dinv = _cells(DINV, oc, shp, lv)
         if sweeps == 1:
-            gs_zero_restrict(tx, ty, tz, dinv, b, x, rat[lv, 0], rat[lv, 1], rat[lv, 2], _cells(B, oc, shp, lv + 1))
+            _zero_restrict(tx, ty, tz, dinv, b, x, rat[lv, 0], rat[lv, 1], rat[lv, 2], _cells(B, oc, shp, lv + 1))
         else:
             for _ in range(sweeps):
                 gs_sweep(tx, ty, tz, dinv, b, x, False)
@@ -562,7 +598,7 @@ def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, 
         prolong_fast(_cells(X, oc, shp, lv + 1), omega, rat[lv, 0], rat[lv, 1], rat[lv, 2], x)
         dinv = _cells(DINV, oc, shp, lv)
         for _ in range(sweeps):
-            gs_backward(_faces(TX, of, shp, lv, 0), _faces(TY, of, shp, lv, 1), _faces(TZ, of, shp, lv, 2),
+            _backward(_faces(TX, of, shp, lv, 0), _faces(TY, of, shp, lv, 1), _faces(TZ, of, shp, lv, 2),
                         dinv, b, x, tmp)
 
 
@@ -575,7 +611,7 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     tx = _faces(TX, of, shp, 0, 0)
     ty = _faces(TY, of, shp, 0, 1)
     tz = _faces(TZ, of, shp, 0, 2)
-    operator_fast(tx, ty, tz, x, q)
+    _operator(tx, ty, tz, x, q)
     rf, bf, qf = r.ravel(), b.ravel(), q.ravel()
     for n in range(rf.shape[0]):
         rf[n] = bf[n] - qf[n]
@@ -589,7 +625,7 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     d[:] = z
     df, zf = d.ravel(), z.ravel()
     for it in range(1, max_iter + 1):
-        operator_fast(tx, ty, tz, d, q)
+        _operator(tx, ty, tz, d, q)
         alpha = rz / dot(d, q)
         rr = cg_update(x, r, d, q, alpha)
         if rr <= tol * tol:

@@ -1,0 +1,157 @@
+"""The fused multigrid solve's sweeps and operator on a 2-D grid (one flat axis of one cell).
+
+:func:`tanksim_vof.mgkernels.gs_zero_restrict`, :func:`~tanksim_vof.mgkernels.gs_backward` and
+:func:`~tanksim_vof.mgkernels.operator_fast` written for the x-z plane (ny = 1) and the y-z plane
+(nx = 1): the flat axis's loop and its never-taken index tests dropped, every remaining term added in
+the same order, so the results are bit-identical to the 3-D kernels' on the same arrays (a 2-D grid's
+numbers stay as they were). Measured on 64x1x28 (the paper study's grid), isolated: 1.2x, 1.4x and
+1.8x faster (``benchmarks/bench_multigrid.py``'s solves: see its docstring).
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+
+@njit(cache=True)
+def gs_zero_restrict_xz(tx, tz, dinv, b, x, r0, r2, rc):
+    """gs_zero_restrict on an x-z grid (ny = 1; r_ax in 1, 2)."""
+    nx, _, nz = x.shape
+    s0, s2 = r0 - 1, r2 - 1
+    rc[:] = 0.0
+    for i in range(nx):
+        I = i >> s0
+        Iw = (i - 1) >> s0 if i > 0 else 0
+        xprev = 0.0
+        for k in range(nz):
+            s = b[i, 0, k]
+            if i > 0:
+                s += tx[i, 0, k] * x[i - 1, 0, k]
+            s += tz[i, 0, k] * xprev
+            xn = s * dinv[i, 0, k]
+            x[i, 0, k] = xn
+            xprev = xn
+            if i > 0:
+                rc[Iw, 0, k >> s2] += tx[i, 0, k] * xn
+            if k > 0:
+                rc[I, 0, (k - 1) >> s2] += tz[i, 0, k] * xn
+
+
+@njit(cache=True)
+def gs_zero_restrict_yz(ty, tz, dinv, b, x, r1, r2, rc):
+    """gs_zero_restrict on a y-z grid (nx = 1; r_ax in 1, 2)."""
+    _, ny, nz = x.shape
+    s1, s2 = r1 - 1, r2 - 1
+    rc[:] = 0.0
+    for j in range(ny):
+        J = j >> s1
+        Js = (j - 1) >> s1 if j > 0 else 0
+        xprev = 0.0
+        for k in range(nz):
+            s = b[0, j, k]
+            if j > 0:
+                s += ty[0, j, k] * x[0, j - 1, k]
+            s += tz[0, j, k] * xprev
+            xn = s * dinv[0, j, k]
+            x[0, j, k] = xn
+            xprev = xn
+            if j > 0:
+                rc[0, Js, k >> s2] += ty[0, j, k] * xn
+            if k > 0:
+                rc[0, J, (k - 1) >> s2] += tz[0, j, k] * xn
+
+
+@njit(cache=True, inline="always")
+def _line_backward(tz, dinv, x, tmp, a, c):
+    """The backward sweep's recurrence along one line x[a, c, :] from the gathered terms ``tmp``
+    (gs_backward's two cells per step)."""
+    nz = tmp.shape[0]
+    xprev = 0.0
+    k = nz - 1
+    while k >= 1:
+        d1 = dinv[a, c, k]
+        d0 = dinv[a, c, k - 1]
+        a1 = tmp[k] * d1
+        c1 = tz[a, c, k + 1] * d1
+        a0 = tmp[k - 1] * d0
+        c0 = tz[a, c, k] * d0
+        x1 = a1 + c1 * xprev
+        xprev = (a0 + c0 * a1) + (c0 * c1) * xprev
+        x[a, c, k] = x1
+        x[a, c, k - 1] = xprev
+        k -= 2
+    if k == 0:
+        d0 = dinv[a, c, 0]
+        x[a, c, 0] = tmp[0] * d0 + (tz[a, c, 1] * d0) * xprev
+
+
+@njit(cache=True)
+def gs_backward_xz(tx, tz, dinv, b, x, tmp):
+    """gs_backward on an x-z grid (ny = 1); ``tmp``: one line (nz)."""
+    nx, _, nz = x.shape
+    for i in range(nx - 1, -1, -1):
+        for k in range(nz):
+            s = b[i, 0, k]
+            if i < nx - 1:
+                s += tx[i + 1, 0, k] * x[i + 1, 0, k]
+            if i > 0:
+                s += tx[i, 0, k] * x[i - 1, 0, k]
+            if k > 0:
+                s += tz[i, 0, k] * x[i, 0, k - 1]
+            tmp[k] = s
+        _line_backward(tz, dinv, x, tmp[:nz], i, 0)
+
+
+@njit(cache=True)
+def gs_backward_yz(ty, tz, dinv, b, x, tmp):
+    """gs_backward on a y-z grid (nx = 1); ``tmp``: one line (nz)."""
+    _, ny, nz = x.shape
+    for j in range(ny - 1, -1, -1):
+        for k in range(nz):
+            s = b[0, j, k]
+            if j < ny - 1:
+                s += ty[0, j + 1, k] * x[0, j + 1, k]
+            if j > 0:
+                s += ty[0, j, k] * x[0, j - 1, k]
+            if k > 0:
+                s += tz[0, j, k] * x[0, j, k - 1]
+            tmp[k] = s
+        _line_backward(tz, dinv, x, tmp[:nz], 0, j)
+
+
+@njit(cache=True)
+def operator_xz(tx, tz, x, out):
+    """out = A x on an x-z grid (ny = 1)."""
+    nx, _, nz = x.shape
+    for i in range(nx):
+        for k in range(nz):
+            xc = x[i, 0, k]
+            s = 0.0
+            if i < nx - 1:
+                s += tx[i + 1, 0, k] * (xc - x[i + 1, 0, k])
+            if i > 0:
+                s += tx[i, 0, k] * (xc - x[i - 1, 0, k])
+            if k < nz - 1:
+                s += tz[i, 0, k + 1] * (xc - x[i, 0, k + 1])
+            if k > 0:
+                s += tz[i, 0, k] * (xc - x[i, 0, k - 1])
+            out[i, 0, k] = s
+
+
+@njit(cache=True)
+def operator_yz(ty, tz, x, out):
+    """out = A x on a y-z grid (nx = 1)."""
+    _, ny, nz = x.shape
+    for j in range(ny):
+        for k in range(nz):
+            xc = x[0, j, k]
+            s = 0.0
+            if j < ny - 1:
+                s += ty[0, j + 1, k] * (xc - x[0, j + 1, k])
+            if j > 0:
+                s += ty[0, j, k] * (xc - x[0, j - 1, k])
+            if k < nz - 1:
+                s += tz[0, j, k + 1] * (xc - x[0, j, k + 1])
+            if k > 0:
+                s += tz[0, j, k] * (xc - x[0, j, k - 1])
+            out[0, j, k] = s
