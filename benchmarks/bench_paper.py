@@ -27,6 +27,17 @@ average 1.4 -> 4.7, so the runs themselves took about 1.4x a quiet machine's tim
 
 Started longest first, the 96x42 run no longer ends alone: 10.5 % less wall time; what is left
 above the bound is the cluster's start and the runs' transfer.
+
+With the 2-D solve's plane kernels (``tanksim_vof.mgflat``: the same numbers), back to back on a quiet
+machine (load average 1.0 -> 2.6), the code before them, then after:
+
+    code            whole call  runs part  sum of runs  vof runs  longest  bound  runs / bound
+    before             108.6 s    106.7 s      201.9 s   189.6 s   24.7 s  100.9 s    1.06
+    after               97.8 s     95.8 s      181.2 s   167.5 s   22.4 s   90.6 s    1.06
+
+(96.8 s in a run just before, load 0.9 -> 2.2). The aim of 75 s is not reached: the runs' lower bound is
+90.6 s, the vof runs 92 % of the run time, and half of a 64x28 coupled run is its pressure solve at the 2-D
+grids' tolerance, whose numbers the paper regression holds (tests/report/test_paper_regression.py).
 """
 
 from __future__ import annotations
