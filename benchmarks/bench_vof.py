@@ -18,15 +18,22 @@ per second (cells x steps / wall s), wall seconds per simulated second and milli
 step. The first call compiles the numba kernels (cached on disk); a warm-up run on a small grid
 is done first so compile time is not counted.
 
-Measured on the 2-core machine with the 3-D grids on numba's two threads (``--repeat 3``, medians; load
-average 0.8-1.4, a quiet machine):
+Measured on the 2-core machine with the 3-D grids on numba's two threads and the 2-D solve's plane
+kernels (``--repeat 3``, medians; load average 1.7-1.9):
 
     tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
-     box     128x56    xz   mgcg    8.0    10.11   4080     2.48   2.892e+06     1.26   16.6     44596   10008.8   6.6e-14
-     box      64x64    yz   mgcg    4.0     1.56    879     1.78   2.303e+06     0.39   14.6     29514  -10543.6   4.9e-14
-circular      64x64    yz   mgcg    4.0     1.46    901     1.62   2.521e+06     0.37    nan     30185  -10456.7  -3.5e-14
-     box   64x24x28   3-D   mgcg    2.0     6.95    517    13.45   3.197e+06     3.48   17.6     44428   29921.7   9.7e-14
-     box   64x24x28   3-D  split    2.0     5.08    890     5.71   7.533e+06     2.54    nan    100121   30951.6   4.4e-13
+     box     128x56    xz   mgcg    8.0     9.45   4080     2.32   3.095e+06     1.18   16.6     44596   10008.8   6.6e-14
+     box      64x64    yz   mgcg    4.0     1.13    879     1.28   3.198e+06     0.28   14.6     29514  -10543.6   4.9e-14
+circular      64x64    yz   mgcg    4.0     1.54    901     1.71   2.402e+06     0.38    nan     30185  -10456.7  -3.5e-14
+     box   64x24x28   3-D   mgcg    2.0     6.75    517    13.05   3.296e+06     3.37   17.6     44428   29921.7   9.7e-14
+     box   64x24x28   3-D  split    2.0     4.35    890     4.89   8.798e+06     2.18    nan    100121   30951.6   4.4e-13
+
+With the threads alone (before the 2-D plane kernels; load 0.8-1.4): 10.11, 1.56, 1.46, 6.95 and 5.08 s.
+The 2-D solve's plane kernels (``tanksim_vof.mgflat``: the x-z and y-z sweeps and operator without the
+flat axis's loop, the same terms in the same order) keep every 2-D result to the last digit (the 128x56
+forces to the 8 decimals printed, the y-z cases' to 10); on the captured solves of
+``benchmarks/bench_multigrid.py``, old and new alternately (two rounds, load ~1.5): 64x28 0.390 / 0.553 ->
+0.346 / 0.367 ms per solve, 128x56 1.430 / 1.515 -> 1.378 / 1.402 ms.
 
 The 3-D rows on threads (``tanksim_vof.threads``, ``tanksim_vof.mgplanes``): the momentum predictor and
 the VOF and momentum sweeps are threaded copies of the serial kernels (every cell and face computed as
@@ -48,9 +55,9 @@ the block order keeps the iterations.
 
 The round before (serial, load 0.4-0.9): 10.28, 1.17, 1.56, 10.13 and 6.59 s; before that (load 0.2-0.9,
 the 3-D grids at rtol 1e-11) 10.77, 1.21, 1.88, 11.97 (21.5 PCG iterations per step) and 7.93 s. At the start of that session, before the fused kernels and the merged
-cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.4x now.
-OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 9.7x
-this. The 3-D exact projection: 6.95 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
+cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.7x now.
+OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 10.6x
+this. The 3-D exact projection: 6.75 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
 circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
 the small cut cells were merged, ``tanksim_vof.merging``; ``benchmarks/bench_cutcells.py`` compares the
 two step bounds in one run). ("PCG it" is counted by the box's solver object only.)
