@@ -62,10 +62,10 @@ def gs_zero_restrict_yz(ty, tz, dinv, b, x, r1, r2, rc):
 
 
 @njit(cache=True, inline="always")
-def _line_backward(tz, dinv, x, tmp, a, c):
-    """The backward sweep's recurrence along one line x[a, c, :] from the gathered terms ``tmp``
-    (gs_backward's two cells per step)."""
-    nz = tmp.shape[0]
+def _line_backward(tz, dinv, x, tmp, nz, a, c):
+    """The backward sweep's recurrence along the line x[a, c, :nz] from the terms gathered in ``tmp``: x_k =
+    a_k + c_k x_{k+1} in descending k two cells per step (x_{k-1} = (a_{k-1} + c_{k-1} a_k) + c_{k-1} c_k
+    x_{k+1}, :func:`tanksim_vof.mgkernels.gs_backward`); every backward sweep's lines end here."""
     xprev = 0.0
     k = nz - 1
     while k >= 1:
@@ -99,7 +99,7 @@ def gs_backward_xz(tx, tz, dinv, b, x, tmp):
             if k > 0:
                 s += tz[i, 0, k] * x[i, 0, k - 1]
             tmp[k] = s
-        _line_backward(tz, dinv, x, tmp[:nz], i, 0)
+        _line_backward(tz, dinv, x, tmp, nz, i, 0)
 
 
 @njit(cache=True)
@@ -116,7 +116,7 @@ def gs_backward_yz(ty, tz, dinv, b, x, tmp):
             if k > 0:
                 s += tz[0, j, k] * x[0, j, k - 1]
             tmp[k] = s
-        _line_backward(tz, dinv, x, tmp[:nz], 0, j)
+        _line_backward(tz, dinv, x, tmp, nz, 0, j)
 
 
 @njit(cache=True)

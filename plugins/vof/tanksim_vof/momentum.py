@@ -332,7 +332,7 @@ def face_momentum_cut(a, q, f, theta, rho_l, rho_a, mq):
     fs = q.shape
     e0, e1, e2 = unit_offsets(a)
     mq[:] = 0.0
-    for i in range(e0, fs[0] - e0):
+    for i in prange(e0, fs[0] - e0):
         for j in range(e1, fs[1] - e1):
             for k in range(e2, fs[2] - e2):
                 mq[i, j, k] = _face_mass_cut(f, theta, rho_a, rho_l - rho_a, i, j, k, e0, e1, e2) * q[i, j, k]
@@ -343,7 +343,7 @@ def face_velocity_cut(a, mq, q, f, theta, rho_l, rho_a):
     """q <- mq / m_f on the interior faces of axis a (0 where the control volume has no open volume)."""
     fs = q.shape
     e0, e1, e2 = unit_offsets(a)
-    for i in range(e0, fs[0] - e0):
+    for i in prange(e0, fs[0] - e0):
         for j in range(e1, fs[1] - e1):
             for k in range(e2, fs[2] - e2):
                 m = _face_mass_cut(f, theta, rho_a, rho_l - rho_a, i, j, k, e0, e1, e2)

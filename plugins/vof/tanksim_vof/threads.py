@@ -38,10 +38,13 @@ from . import advection, momentum, plic, step_kernels  # noqa: E402 - the kernel
 _youngs_normals = threaded(plic.youngs_normals)
 _plane_alphas = threaded(plic.plane_alphas)
 _sweep = threaded(advection.sweep, youngs_normals=_youngs_normals, plane_alphas=_plane_alphas)
+_sweep_cut = threaded(advection.sweep_cut, youngs_normals=_youngs_normals, plane_alphas=_plane_alphas)
 predict_all = threaded(step_kernels.predict_all)
 """The momentum predictor (:func:`tanksim_vof.step_kernels.predict_all`) on numba's threads."""
 advect_transport = threaded(step_kernels.advect_transport, indicator=threaded(advection.indicator),
                             face_momentum=threaded(momentum.face_momentum), sweep=_sweep,
-                            transport_sweep=threaded(momentum.transport_sweep))
+                            transport_sweep=threaded(momentum.transport_sweep), sweep_cut=_sweep_cut,
+                            face_momentum_cut=threaded(momentum.face_momentum_cut),
+                            face_velocity_cut=threaded(momentum.face_velocity_cut))
 """The VOF sweeps and momentum transport (:func:`tanksim_vof.step_kernels.advect_transport`) on numba's
-threads; the cut-cell kernels it calls (sweep_cut, the merging, the cut momentum) stay serial."""
+threads, box or cut cells; the small cut cells' merging (a few cells, with sums) stays serial."""

@@ -11,19 +11,9 @@ import pytest
 from tanksim_vof import mgkernels as K
 from tanksim_vof import mgplanes as P
 from tanksim_vof.multigrid import MultigridPCG
+from vof_case import random_coefficients
 
 EPS = 2.3e-16   # a little above the unit round-off 2^-53 = 1.1e-16 times 2 (one product, one sum per term)
-
-
-def _coefficients(shape, seed):
-    """Random face coefficients in [0.1, 2] (closed walls: 0) and their inverse diagonal."""
-    rng = np.random.default_rng(seed)
-    nx, ny, nz = shape
-    tx, ty, tz = (rng.uniform(0.1, 2.0, size=s) for s in ((nx + 1, ny, nz), (nx, ny + 1, nz), (nx, ny, nz + 1)))
-    tx[0], tx[-1], ty[:, 0], ty[:, -1], tz[..., 0], tz[..., -1] = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    dinv = np.zeros(shape)
-    K.inverse_diagonal(tx, ty, tz, dinv)
-    return rng, tx, ty, tz, dinv
 
 
 def _block_order(nx, ny, nz):
@@ -57,7 +47,7 @@ def _gauss_seidel(tx, ty, tz, dinv, b, x, order):
 @pytest.mark.parametrize("shape", [(8, 4, 6), (10, 5, 6), (7, 4, 5), (4, 3, 4)])
 def test_block_sweeps_are_gauss_seidel_in_the_documented_order(shape):
     """Forward from zero with the restricted residual, and backward from any x in the reverse order."""
-    rng, tx, ty, tz, dinv = _coefficients(shape, 1)
+    rng, tx, ty, tz, dinv = random_coefficients(shape, 1)
     b = rng.standard_normal(shape)
     nx, ny, nz = shape
     order = _block_order(*shape)
@@ -123,7 +113,7 @@ def test_block_vcycle_is_a_symmetric_preconditioner():
 
 def test_plane_sums_are_in_the_documented_order():
     """Each reduction: per x-plane in ascending (j, k), the plane sums added in ascending i."""
-    rng, tx, ty, tz, dinv = _coefficients((7, 5, 9), 2)
+    rng, tx, ty, tz, dinv = random_coefficients((7, 5, 9), 2)
     x = rng.standard_normal((7, 5, 9))
     ref, out, psum = np.zeros(x.shape), np.zeros(x.shape), np.zeros(7)
 

@@ -6,21 +6,13 @@ import pytest
 
 from tanksim_vof import mgflat as F
 from tanksim_vof import mgkernels as K
-
-
-def _system(shape, seed):
-    rng = np.random.default_rng(seed)
-    nx, ny, nz = shape
-    tx, ty, tz = (rng.uniform(0.1, 2.0, size=s) for s in ((nx + 1, ny, nz), (nx, ny + 1, nz), (nx, ny, nz + 1)))
-    tx[0], tx[-1], ty[:, 0], ty[:, -1], tz[..., 0], tz[..., -1] = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    dinv = np.zeros(shape)
-    K.inverse_diagonal(tx, ty, tz, dinv)
-    return rng, tx, ty, tz, dinv, rng.standard_normal(shape)
+from vof_case import random_coefficients
 
 
 @pytest.mark.parametrize("shape", [(12, 1, 9), (16, 1, 8), (1, 10, 7), (1, 8, 12)])
 def test_flat_kernels_equal_the_general_kernels(shape):
-    rng, tx, ty, tz, dinv, b = _system(shape, sum(shape))
+    rng, tx, ty, tz, dinv = random_coefficients(shape, sum(shape))
+    b = rng.standard_normal(shape)
     xz = shape[1] == 1
     ratio = tuple(2 if (n % 2 == 0 and n >= 4) else 1 for n in shape)
     coarse = tuple(n // r for n, r in zip(shape, ratio))
