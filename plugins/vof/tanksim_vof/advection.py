@@ -105,7 +105,7 @@ def sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
     dj = 1 if axis == 1 else 0
     dk = 1 if axis == 2 else 0
     fx, fy, fz = cour.shape
-    for i in prange(fx):
+    for i in range(fx):
         for j in range(fy):
             for k in range(fz):
                 flux[i, j, k] = 0.0
@@ -113,10 +113,14 @@ def sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
                 a_f = ap[i, j, k]
                 if c == 0.0 or a_f == 0.0:
                     continue
-                up = 1 if c > 0.0 else 0   # the donor, as in sweep
-                i0 = i - up * di
-                j0 = j - up * dj
-                k0 = k - up * dk
+                if c > 0.0:
+                    i0 = i - di
+                    j0 = j - dj
+                    k0 = k - dk
+                else:
+                    i0 = i
+                    j0 = j
+                    k0 = k
                 if i0 < 0 or j0 < 0 or k0 < 0 or i0 >= nx or j0 >= ny or k0 >= nz:
                     continue
                 fd = f[i0, j0, k0]
@@ -143,7 +147,7 @@ def sweep_cut(f, cc, cour, axis, m, alpha, flux, ap, theta):
                 if c > 0.0:
                     a = a - md * (1.0 - ac)
                 flux[i, j, k] = ac_open * plane_volume(m0, m1, m2, a)
-    for i in prange(nx):
+    for i in range(nx):
         for j in range(ny):
             for k in range(nz):
                 th = theta[i, j, k]

@@ -5,7 +5,11 @@
 (nx = 1): the flat axis's loop and its never-taken index tests dropped, every remaining term added in
 the same order, so the results are bit-identical to the 3-D kernels' on the same arrays (a 2-D grid's
 numbers stay as they were). Measured on 64x1x28 (the paper study's grid), isolated: 1.2x, 1.4x and
-1.8x faster (``benchmarks/bench_multigrid.py``'s solves: see its docstring).
+1.8x faster (``benchmarks/bench_multigrid.py``'s solves: see its docstring). The recurrence of the
+backward sweep is written out in each kernel, not shared through an inline helper: arrays passed to a
+helper per line or cell cost numba a reference count each time (an operator written with a per-cell
+inline stencil measured 29x slower on 64x24x28; a per-line recurrence helper made the backward sweep
+1.2x slower).
 """
 
 from __future__ import annotations
@@ -61,30 +65,6 @@ def gs_zero_restrict_yz(ty, tz, dinv, b, x, r1, r2, rc):
                 rc[0, J, (k - 1) >> s2] += tz[0, j, k] * xn
 
 
-@njit(cache=True, inline="always")
-def _line_backward(tz, dinv, x, tmp, nz, a, c):
-    """The backward sweep's recurrence along the line x[a, c, :nz] from the terms gathered in ``tmp``: x_k =
-    a_k + c_k x_{k+1} in descending k two cells per step (x_{k-1} = (a_{k-1} + c_{k-1} a_k) + c_{k-1} c_k
-    x_{k+1}, :func:`tanksim_vof.mgkernels.gs_backward`); every backward sweep's lines end here."""
-    xprev = 0.0
-    k = nz - 1
-    while k >= 1:
-        d1 = dinv[a, c, k]
-        d0 = dinv[a, c, k - 1]
-        a1 = tmp[k] * d1
-        c1 = tz[a, c, k + 1] * d1
-        a0 = tmp[k - 1] * d0
-        c0 = tz[a, c, k] * d0
-        x1 = a1 + c1 * xprev
-        xprev = (a0 + c0 * a1) + (c0 * c1) * xprev
-        x[a, c, k] = x1
-        x[a, c, k - 1] = xprev
-        k -= 2
-    if k == 0:
-        d0 = dinv[a, c, 0]
-        x[a, c, 0] = tmp[0] * d0 + (tz[a, c, 1] * d0) * xprev
-
-
 @njit(cache=True)
 def gs_backward_xz(tx, tz, dinv, b, x, tmp):
     """gs_backward on an x-z grid (ny = 1); ``tmp``: one line (nz)."""
@@ -99,7 +79,23 @@ def gs_backward_xz(tx, tz, dinv, b, x, tmp):
             if k > 0:
                 s += tz[i, 0, k] * x[i, 0, k - 1]
             tmp[k] = s
-        _line_backward(tz, dinv, x, tmp, nz, i, 0)
+        xprev = 0.0
+        k = nz - 1
+        while k >= 1:
+            d1 = dinv[i, 0, k]
+            d0 = dinv[i, 0, k - 1]
+            a1 = tmp[k] * d1
+            c1 = tz[i, 0, k + 1] * d1
+            a0 = tmp[k - 1] * d0
+            c0 = tz[i, 0, k] * d0
+            x1 = a1 + c1 * xprev
+            xprev = (a0 + c0 * a1) + (c0 * c1) * xprev
+            x[i, 0, k] = x1
+            x[i, 0, k - 1] = xprev
+            k -= 2
+        if k == 0:
+            d0 = dinv[i, 0, 0]
+            x[i, 0, 0] = tmp[0] * d0 + (tz[i, 0, 1] * d0) * xprev
 
 
 @njit(cache=True)
@@ -116,7 +112,23 @@ def gs_backward_yz(ty, tz, dinv, b, x, tmp):
             if k > 0:
                 s += tz[0, j, k] * x[0, j, k - 1]
             tmp[k] = s
-        _line_backward(tz, dinv, x, tmp, nz, 0, j)
+        xprev = 0.0
+        k = nz - 1
+        while k >= 1:
+            d1 = dinv[0, j, k]
+            d0 = dinv[0, j, k - 1]
+            a1 = tmp[k] * d1
+            c1 = tz[0, j, k + 1] * d1
+            a0 = tmp[k - 1] * d0
+            c0 = tz[0, j, k] * d0
+            x1 = a1 + c1 * xprev
+            xprev = (a0 + c0 * a1) + (c0 * c1) * xprev
+            x[0, j, k] = x1
+            x[0, j, k - 1] = xprev
+            k -= 2
+        if k == 0:
+            d0 = dinv[0, j, 0]
+            x[0, j, 0] = tmp[0] * d0 + (tz[0, j, 1] * d0) * xprev
 
 
 @njit(cache=True)

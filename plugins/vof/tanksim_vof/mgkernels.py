@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .mgflat import (_line_backward, gs_backward_xz, gs_backward_yz, gs_zero_restrict_xz, gs_zero_restrict_yz,
-                     operator_xz, operator_yz)
+from .mgflat import (gs_backward_xz, gs_backward_yz, gs_zero_restrict_xz, gs_zero_restrict_yz, operator_xz,
+                     operator_yz)
 
 
 @njit(cache=True, error_model="numpy")  # rho > 0: no zero-division check, so the loops vectorise
@@ -259,7 +259,21 @@ def restrict_fast(tx, ty, tz, b, x, r0, r1, r2, rc):
         for j in range(ny):
             J = j >> s1
             for k in range(nz):
-                rc[I, J, k >> s2] += b[i, j, k] - stencil(tx, ty, tz, x, i, j, k)
+                xc = x[i, j, k]
+                s = 0.0
+                if i < nx - 1:
+                    s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
+                if i > 0:
+                    s += tx[i, j, k] * (xc - x[i - 1, j, k])
+                if j < ny - 1:
+                    s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
+                if j > 0:
+                    s += ty[i, j, k] * (xc - x[i, j - 1, k])
+                if k < nz - 1:
+                    s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
+                if k > 0:
+                    s += tz[i, j, k] * (xc - x[i, j, k - 1])
+                rc[I, J, k >> s2] += b[i, j, k] - s
 
 @njit(cache=True)
 def prolong_fast(xc, omega, r0, r1, r2, x):
@@ -273,28 +287,6 @@ def prolong_fast(xc, omega, r0, r1, r2, x):
             for k in range(nz):
                 x[i, j, k] += omega * xc[I, J, k >> s2]
 
-@njit(cache=True, inline="always")
-def stencil(tx, ty, tz, x, i, j, k):
-    """(A x) at cell (i, j, k) with index tests in place of clamped indices, the six terms in a fixed
-    order (the fused kernels' sum)."""
-    nx, ny, nz = x.shape
-    xc = x[i, j, k]
-    s = 0.0
-    if i < nx - 1:
-        s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
-    if i > 0:
-        s += tx[i, j, k] * (xc - x[i - 1, j, k])
-    if j < ny - 1:
-        s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
-    if j > 0:
-        s += ty[i, j, k] * (xc - x[i, j - 1, k])
-    if k < nz - 1:
-        s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
-    if k > 0:
-        s += tz[i, j, k] * (xc - x[i, j, k - 1])
-    return s
-
-
 @njit(cache=True)
 def operator_fast(tx, ty, tz, x, out):
     """out = A x: :func:`apply_operator` with index tests in place of clamped indices (the same sums)."""
@@ -302,29 +294,21 @@ def operator_fast(tx, ty, tz, x, out):
     for i in range(nx):
         for j in range(ny):
             for k in range(nz):
-                out[i, j, k] = stencil(tx, ty, tz, x, i, j, k)
-
-@njit(cache=True, inline="always")
-def _plane_backward(tx, ty, tz, dinv, b, x, i, tmp):
-    """One backward Gauss-Seidel pass over plane i (descending j, k), each line in two passes as
-    :func:`gs_backward`; ``tmp``: one line (nz)."""
-    nx, ny, nz = x.shape
-    for j in range(ny - 1, -1, -1):
-        for k in range(nz):
-            s = b[i, j, k]
-            if i < nx - 1:
-                s += tx[i + 1, j, k] * x[i + 1, j, k]
-            if i > 0:
-                s += tx[i, j, k] * x[i - 1, j, k]
-            if j < ny - 1:
-                s += ty[i, j + 1, k] * x[i, j + 1, k]
-            if j > 0:
-                s += ty[i, j, k] * x[i, j - 1, k]
-            if k > 0:
-                s += tz[i, j, k] * x[i, j, k - 1]
-            tmp[k] = s
-        _line_backward(tz, dinv, x, tmp, nz, i, j)
-
+                xc = x[i, j, k]
+                s = 0.0
+                if i < nx - 1:
+                    s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
+                if i > 0:
+                    s += tx[i, j, k] * (xc - x[i - 1, j, k])
+                if j < ny - 1:
+                    s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
+                if j > 0:
+                    s += ty[i, j, k] * (xc - x[i, j - 1, k])
+                if k < nz - 1:
+                    s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
+                if k > 0:
+                    s += tz[i, j, k] * (xc - x[i, j, k - 1])
+                out[i, j, k] = s
 
 @njit(cache=True)
 def gs_backward(tx, ty, tz, dinv, b, x, tmp):
@@ -333,39 +317,39 @@ def gs_backward(tx, ty, tz, dinv, b, x, tmp):
     descending k two cells per step (x_{k-1} = (a_{k-1} + c_{k-1} a_k) + c_{k-1} c_k x_{k+1}), which
     halves the dependency chain that bounds the sweep; equal to one descending pass to round-off,
     measured ~1.3x (64x24x28) to ~1.9x (128x56) faster."""
-    for i in range(x.shape[0] - 1, -1, -1):
-        _plane_backward(tx, ty, tz, dinv, b, x, i, tmp)
-
-
-@njit(cache=True, inline="always")
-def _plane_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc, i, lo):
-    """The forward update of plane i of the block starting at plane ``lo`` from x = 0 (its later
-    neighbours still 0), each update adding T_f x_c to the coarse residual of its earlier neighbours
-    in the block (those that used 0 for it; see :func:`gs_zero_restrict`)."""
     nx, ny, nz = x.shape
-    s0, s1, s2 = r0 - 1, r1 - 1, r2 - 1
-    I = i >> s0
-    Iw = (i - 1) >> s0 if i > 0 else 0
-    for j in range(ny):
-        J = j >> s1
-        Js = (j - 1) >> s1 if j > 0 else 0
-        xprev = 0.0
-        for k in range(nz):
-            s = b[i, j, k]
-            if i > lo:
-                s += tx[i, j, k] * x[i - 1, j, k]
-            if j > 0:
-                s += ty[i, j, k] * x[i, j - 1, k]
-            s += tz[i, j, k] * xprev
-            xn = s * dinv[i, j, k]
-            x[i, j, k] = xn
-            xprev = xn
-            if i > lo:
-                rc[Iw, J, k >> s2] += tx[i, j, k] * xn
-            if j > 0:
-                rc[I, Js, k >> s2] += ty[i, j, k] * xn
-            if k > 0:
-                rc[I, J, (k - 1) >> s2] += tz[i, j, k] * xn
+    for i in range(nx - 1, -1, -1):
+        for j in range(ny - 1, -1, -1):
+            for k in range(nz):
+                s = b[i, j, k]
+                if i < nx - 1:
+                    s += tx[i + 1, j, k] * x[i + 1, j, k]
+                if i > 0:
+                    s += tx[i, j, k] * x[i - 1, j, k]
+                if j < ny - 1:
+                    s += ty[i, j + 1, k] * x[i, j + 1, k]
+                if j > 0:
+                    s += ty[i, j, k] * x[i, j - 1, k]
+                if k > 0:
+                    s += tz[i, j, k] * x[i, j, k - 1]
+                tmp[k] = s
+            xprev = 0.0
+            k = nz - 1
+            while k >= 1:  # cells k and k - 1 from x_{k+1} (xprev)
+                d1 = dinv[i, j, k]
+                d0 = dinv[i, j, k - 1]
+                a1 = tmp[k] * d1
+                c1 = tz[i, j, k + 1] * d1
+                a0 = tmp[k - 1] * d0
+                c0 = tz[i, j, k] * d0
+                x1 = a1 + c1 * xprev
+                xprev = (a0 + c0 * a1) + (c0 * c1) * xprev
+                x[i, j, k] = x1
+                x[i, j, k - 1] = xprev
+                k -= 2
+            if k == 0:
+                d0 = dinv[i, j, 0]
+                x[i, j, 0] = tmp[0] * d0 + (tz[i, j, 1] * d0) * xprev
 
 
 @njit(cache=True)
@@ -375,9 +359,32 @@ def gs_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc):
     After the sweep a cell's residual is sum_f T_f x_nb over its later neighbours only (the earlier ones
     entered its update with their final values, the later ones were 0): each update adds T_f x_c to
     the coarse residual of its three earlier neighbours, which saves the residual pass."""
+    nx, ny, nz = x.shape
+    s0, s1, s2 = r0 - 1, r1 - 1, r2 - 1
     rc[:] = 0.0
-    for i in range(x.shape[0]):
-        _plane_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc, i, 0)
+    for i in range(nx):
+        I = i >> s0
+        Iw = (i - 1) >> s0 if i > 0 else 0
+        for j in range(ny):
+            J = j >> s1
+            Js = (j - 1) >> s1 if j > 0 else 0
+            xprev = 0.0
+            for k in range(nz):
+                s = b[i, j, k]
+                if i > 0:
+                    s += tx[i, j, k] * x[i - 1, j, k]
+                if j > 0:
+                    s += ty[i, j, k] * x[i, j - 1, k]
+                s += tz[i, j, k] * xprev
+                xn = s * dinv[i, j, k]
+                x[i, j, k] = xn
+                xprev = xn
+                if i > 0:
+                    rc[Iw, J, k >> s2] += tx[i, j, k] * xn
+                if j > 0:
+                    rc[I, Js, k >> s2] += ty[i, j, k] * xn
+                if k > 0:
+                    rc[I, J, (k - 1) >> s2] += tz[i, j, k] * xn
 
 
 @njit(cache=True, inline="always")

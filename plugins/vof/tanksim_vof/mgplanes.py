@@ -15,7 +15,8 @@ plane sums added in ascending i. Which thread takes which block or plane never c
 results are bit-identical run to run and on any number of threads (``numba.set_num_threads``; a
 sweep's workers run one each). They differ from the lexicographic solve by round-off within the
 solve's tolerance (another order of the same sweeps); 2-D grids keep the lexicographic solve, and so
-their results bit for bit.
+their results bit for bit. The plane sweeps repeat the lexicographic kernels' loops rather than share
+per-cell or per-line helpers with them (:mod:`tanksim_vof.mgflat` says why: numba's reference counts).
 """
 
 from __future__ import annotations
@@ -23,8 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from .mgkernels import (_cells, _faces, _plane_backward, _plane_zero_restrict, band_solve, deflate, gs_backward,
-                        gs_zero_restrict, operator_fast, prolong_fast, stencil)
+from .mgkernels import _cells, _faces, band_solve, deflate, gs_backward, gs_zero_restrict, operator_fast, prolong_fast
 
 BLOCK_MIN_CELLS = 4096
 """Levels of at least this many cells (and four planes) are swept in blocks; coarser ones
@@ -46,6 +46,37 @@ def _separator(nx):
     """The separator plane m - 1 of the two blocks [0, m - 1) and [m, nx): m even (a coarse plane of a
     ratio-2 coarsening never straddles the blocks), nx >= 4."""
     return 2 * (nx // 4) - 1
+
+
+@njit(cache=True, inline="always")
+def _plane_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc, i, lo):
+    """The forward update of plane i of the block starting at plane ``lo`` from x = 0 (its later
+    neighbours still 0), each update adding T_f x_c to the coarse residual of its earlier neighbours
+    in the block (those that used 0 for it; see :func:`tanksim_vof.mgkernels.gs_zero_restrict`)."""
+    nx, ny, nz = x.shape
+    s0, s1, s2 = r0 - 1, r1 - 1, r2 - 1
+    I = i >> s0
+    Iw = (i - 1) >> s0 if i > 0 else 0
+    for j in range(ny):
+        J = j >> s1
+        Js = (j - 1) >> s1 if j > 0 else 0
+        xprev = 0.0
+        for k in range(nz):
+            s = b[i, j, k]
+            if i > lo:
+                s += tx[i, j, k] * x[i - 1, j, k]
+            if j > 0:
+                s += ty[i, j, k] * x[i, j - 1, k]
+            s += tz[i, j, k] * xprev
+            xn = s * dinv[i, j, k]
+            x[i, j, k] = xn
+            xprev = xn
+            if i > lo:
+                rc[Iw, J, k >> s2] += tx[i, j, k] * xn
+            if j > 0:
+                rc[I, Js, k >> s2] += ty[i, j, k] * xn
+            if k > 0:
+                rc[I, J, (k - 1) >> s2] += tz[i, j, k] * xn
 
 
 @njit(cache=True, inline="always")
@@ -94,18 +125,56 @@ def block_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc):
     _separator_zero_restrict(tx, ty, tz, dinv, b, x, r0, r1, r2, rc, sep)
 
 
+@njit(cache=True, inline="always")
+def _plane_backward2(tx, ty, tz, dinv, b, x, i, tmp):
+    """:func:`_plane_backward` with each line in two passes (:func:`tanksim_vof.mgkernels.gs_backward`'s
+    halved dependency chain); ``tmp``: one line (nz)."""
+    nx, ny, nz = x.shape
+    for j in range(ny - 1, -1, -1):
+        for k in range(nz):
+            s = b[i, j, k]
+            if i < nx - 1:
+                s += tx[i + 1, j, k] * x[i + 1, j, k]
+            if i > 0:
+                s += tx[i, j, k] * x[i - 1, j, k]
+            if j < ny - 1:
+                s += ty[i, j + 1, k] * x[i, j + 1, k]
+            if j > 0:
+                s += ty[i, j, k] * x[i, j - 1, k]
+            if k > 0:
+                s += tz[i, j, k] * x[i, j, k - 1]
+            tmp[k] = s
+        xprev = 0.0
+        k = nz - 1
+        while k >= 1:
+            d1 = dinv[i, j, k]
+            d0 = dinv[i, j, k - 1]
+            a1 = tmp[k] * d1
+            c1 = tz[i, j, k + 1] * d1
+            a0 = tmp[k - 1] * d0
+            c0 = tz[i, j, k] * d0
+            x1 = a1 + c1 * xprev
+            xprev = (a0 + c0 * a1) + (c0 * c1) * xprev
+            x[i, j, k] = x1
+            x[i, j, k - 1] = xprev
+            k -= 2
+        if k == 0:
+            d0 = dinv[i, j, 0]
+            x[i, j, 0] = tmp[0] * d0 + (tz[i, j, 1] * d0) * xprev
+
+
 @njit(cache=True, parallel=True)
 def block_backward(tx, ty, tz, dinv, b, x, tmp):
     """The reverse of :func:`block_zero_restrict`'s order: the separator, then both blocks side by
     side, descending i, j, k. ``tmp``: (2, nz) lines."""
     nx = x.shape[0]
     sep = _separator(nx)
-    _plane_backward(tx, ty, tz, dinv, b, x, sep, tmp[0])
+    _plane_backward2(tx, ty, tz, dinv, b, x, sep, tmp[0])
     for blk in prange(2):
         lo = 0 if blk == 0 else sep + 1
         hi = sep if blk == 0 else nx
         for i in range(hi - 1, lo - 1, -1):
-            _plane_backward(tx, ty, tz, dinv, b, x, i, tmp[blk])
+            _plane_backward2(tx, ty, tz, dinv, b, x, i, tmp[blk])
 
 
 @njit(cache=True, parallel=True)
@@ -129,9 +198,22 @@ def operator_dot_planes(tx, ty, tz, x, out, psum):
         acc = 0.0
         for j in range(ny):
             for k in range(nz):
-                s = stencil(tx, ty, tz, x, i, j, k)
+                xc = x[i, j, k]
+                s = 0.0
+                if i < nx - 1:
+                    s += tx[i + 1, j, k] * (xc - x[i + 1, j, k])
+                if i > 0:
+                    s += tx[i, j, k] * (xc - x[i - 1, j, k])
+                if j < ny - 1:
+                    s += ty[i, j + 1, k] * (xc - x[i, j + 1, k])
+                if j > 0:
+                    s += ty[i, j, k] * (xc - x[i, j - 1, k])
+                if k < nz - 1:
+                    s += tz[i, j, k + 1] * (xc - x[i, j, k + 1])
+                if k > 0:
+                    s += tz[i, j, k] * (xc - x[i, j, k - 1])
                 out[i, j, k] = s
-                acc += x[i, j, k] * s
+                acc += xc * s
         psum[i] = acc
     return _ordered_sum(psum)
 

@@ -206,7 +206,7 @@ def _transport_body(a, d, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt
     ed0, ed1, ed2 = unit_offsets(d)
     nd = n[d]
     dr = rho_l - rho_a
-    for i in prange(fs[0]):
+    for i in range(fs[0]):
         for j in range(fs[1]):
             for k in range(fs[2]):
                 ia = (i, j, k)[a]
@@ -258,7 +258,7 @@ def _transport_body(a, d, mq, q, qn, f, cc, cour, flux, rho_l, rho_a, hd_over_dt
                         q_hi = q[i, j, k]
                     dil = 0.5 * (rL * (CLh - cour[li, lj, lk]) + rR * (CRh - cour[i, j, k]))
                 mq[i, j, k] += ms_lo * q_lo - ms_hi * q_hi + dil * qn[i, j, k]
-    for i in prange(ea0, fs[0] - ea0):
+    for i in range(ea0, fs[0] - ea0):
         for j in range(ea1, fs[1] - ea1):
             for k in range(ea2, fs[2] - ea2):
                 q[i, j, k] = mq[i, j, k] / _face_density(f, rho_a, dr, i, j, k, ea0, ea1, ea2)
@@ -332,7 +332,7 @@ def face_momentum_cut(a, q, f, theta, rho_l, rho_a, mq):
     fs = q.shape
     e0, e1, e2 = unit_offsets(a)
     mq[:] = 0.0
-    for i in prange(e0, fs[0] - e0):
+    for i in range(e0, fs[0] - e0):
         for j in range(e1, fs[1] - e1):
             for k in range(e2, fs[2] - e2):
                 mq[i, j, k] = _face_mass_cut(f, theta, rho_a, rho_l - rho_a, i, j, k, e0, e1, e2) * q[i, j, k]
@@ -343,7 +343,7 @@ def face_velocity_cut(a, mq, q, f, theta, rho_l, rho_a):
     """q <- mq / m_f on the interior faces of axis a (0 where the control volume has no open volume)."""
     fs = q.shape
     e0, e1, e2 = unit_offsets(a)
-    for i in prange(e0, fs[0] - e0):
+    for i in range(e0, fs[0] - e0):
         for j in range(e1, fs[1] - e1):
             for k in range(e2, fs[2] - e2):
                 m = _face_mass_cut(f, theta, rho_a, rho_l - rho_a, i, j, k, e0, e1, e2)
