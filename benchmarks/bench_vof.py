@@ -36,8 +36,9 @@ forces to the 8 decimals printed, the y-z cases' to 10); on the captured solves 
 0.346 / 0.367 ms per solve, 128x56 1.430 / 1.515 -> 1.378 / 1.402 ms.
 
 The 3-D rows on threads (``tanksim_vof.threads``, ``tanksim_vof.mgplanes``): the momentum predictor and
-the VOF and momentum sweeps are threaded copies of the serial kernels (every cell and face computed as
-there: bit-identical), and the pressure solve's Gauss-Seidel runs in two blocks of x-planes side by side
+the box's VOF sweeps are threaded copies of the serial kernels (every cell and face computed as there:
+bit-identical; the momentum transport and the cut-cell kernels stay serial, threaded they measured no
+faster), and the pressure solve's Gauss-Seidel runs in two blocks of x-planes side by side
 and their separator plane, a fixed cell order (the same 17.6 iterations per step; F max, F mean to the
 8 decimals printed: 44428.27344623 N, 29921.72368219 N, as the lexicographic solve; the volume error 9.7e-14
 instead of 1.4e-13). The 3-D exact case alternately on 2 and 1 threads (``numba.set_num_threads``, three
