@@ -19,15 +19,16 @@ step. The first call compiles the numba kernels (cached on disk); a warm-up run 
 is done first so compile time is not counted.
 
 Measured on the 2-core machine with the 3-D grids on numba's two threads and the 2-D solve's plane
-kernels (``--repeat 3``, medians; load average 1.7-1.9):
+kernels (``--repeat 3``, medians; load average 1.5-1.6):
 
     tank       grid plane solver  sim s   wall s  steps  ms/step  cell-upd/s wall/sim PCG it   F max N  F mean N   vol err
-     box     128x56    xz   mgcg    8.0     9.45   4080     2.32   3.095e+06     1.18   16.6     44596   10008.8   6.6e-14
-     box      64x64    yz   mgcg    4.0     1.13    879     1.28   3.198e+06     0.28   14.6     29514  -10543.6   4.9e-14
-circular      64x64    yz   mgcg    4.0     1.54    901     1.71   2.402e+06     0.38    nan     30185  -10456.7  -3.5e-14
-     box   64x24x28   3-D   mgcg    2.0     6.75    517    13.05   3.296e+06     3.37   17.6     44428   29921.7   9.7e-14
-     box   64x24x28   3-D  split    2.0     4.35    890     4.89   8.798e+06     2.18    nan    100121   30951.6   4.4e-13
+     box     128x56    xz   mgcg    8.0     9.45   4080     2.32   3.094e+06     1.18   16.6     44596   10008.8   6.6e-14
+     box      64x64    yz   mgcg    4.0     1.15    879     1.31   3.124e+06     0.29   14.6     29514  -10543.6   4.9e-14
+circular      64x64    yz   mgcg    4.0     1.62    901     1.80   2.274e+06     0.41    nan     30185  -10456.7  -3.5e-14
+     box   64x24x28   3-D   mgcg    2.0     6.81    517    13.17   3.265e+06     3.40   17.6     44428   29921.7   9.7e-14
+     box   64x24x28   3-D  split    2.0     4.47    890     5.03   8.559e+06     2.24    nan    100121   30951.6   4.4e-13
 
+(An hour before, the same code but the momentum transport threaded too: 9.45, 1.13, 1.54, 6.75 and 4.35 s.)
 With the threads alone (before the 2-D plane kernels; load 0.8-1.4): 10.11, 1.56, 1.46, 6.95 and 5.08 s.
 The 2-D solve's plane kernels (``tanksim_vof.mgflat``: the x-z and y-z sweeps and operator without the
 flat axis's loop, the same terms in the same order) keep every 2-D result to the last digit (the 128x56
@@ -42,8 +43,13 @@ faster), and the pressure solve's Gauss-Seidel runs in two blocks of x-planes si
 and their separator plane, a fixed cell order (the same 17.6 iterations per step; F max, F mean to the
 8 decimals printed: 44428.27344623 N, 29921.72368219 N, as the lexicographic solve; the volume error 9.7e-14
 instead of 1.4e-13). The 3-D exact case alternately on 2 and 1 threads (``numba.set_num_threads``, three
-rounds, load 1.3-1.4): 6.79 / 6.12 / 6.57 s against 9.12 / 9.34 / 8.72 s, medians 6.57 vs 9.12 s (1.39x),
-every result identical on 1 and 2 threads. The 1-thread run is faster than the serial code before (10.13 s)
+rounds, load 1.0-1.2): 7.23 / 7.22 / 8.70 s against 9.22 / 9.33 / 11.28 s, medians 7.23 vs 9.33 s (1.29x),
+every result identical on 1 and 2 threads (with the momentum transport threaded as well, earlier: 6.57 vs
+9.12 s; threading the transport measured no faster when alternated with the serial one, 7.47 vs 7.84 and
+7.91 vs 7.99 s in two sessions of four rounds, within this machine's swings, and it doubled its compile
+time, so it stays serial). On this VM the second core comes and goes: the same 2-thread case ran anywhere
+from 6.1 to 9.6 s within an hour, and 28.5 s beside a test run (the threads wait for each other; on a
+busy machine ``NUMBA_NUM_THREADS=1`` is the better choice). The 1-thread run is faster than the serial code before (10.13 s)
 because the threaded predictor's loops compile better (1.4 -> 0.6 ms per step at 2 threads). The
 ``--profile 64x24x28`` phases at 2 threads, before -> after (ms per step, load ~1): projection 11.6 -> 8.6-9.0
 (fine-level Gauss-Seidel, restriction, prolongation and CG's vector operations in the two blocks; the
@@ -58,7 +64,7 @@ The round before (serial, load 0.4-0.9): 10.28, 1.17, 1.56, 10.13 and 6.59 s; be
 the 3-D grids at rtol 1e-11) 10.77, 1.21, 1.88, 11.97 (21.5 PCG iterations per step) and 7.93 s. At the start of that session, before the fused kernels and the merged
 cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.7x now.
 OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 10.6x
-this. The 3-D exact projection: 6.75 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
+this. The 3-D exact projection: 6.81 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
 circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
 the small cut cells were merged, ``tanksim_vof.merging``; ``benchmarks/bench_cutcells.py`` compares the
 two step bounds in one run). ("PCG it" is counted by the box's solver object only.)
