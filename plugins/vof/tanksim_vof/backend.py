@@ -271,8 +271,8 @@ class VofBackend(FluidBackend):
         # the step kernels' flags and the cut-cell arrays they take (1-element stand-ins for the box)
         self._solve = np.array([a in self.comps for a in range(3)])
         self._sweep_axes = np.array([not flat for flat in self.vof.flat])
-        # 3-D grids: the predictor and the transport on numba's threads (bit-identical to the serial kernels,
-        # which the 2-D grids keep: there the threads do not pay, measured on the 128x56 x-z case)
+        # 3-D grids: the predictor and the box's VOF sweeps on numba's threads (bit-identical to the serial
+        # kernels, which the 2-D grids keep: there the threads do not pay, measured on the 128x56 x-z case)
         three_d = self.grid.dim == 3
         self._advect_transport = threads.advect_transport if three_d else advect_transport
         self._predict_all = threads.predict_all if three_d else predict_all
