@@ -43,9 +43,9 @@ def block_levels(shapes) -> int:
 
 @njit(cache=True, inline="always")
 def _separator(nx):
-    """The separator plane m - 1 of the two blocks [0, m - 1) and [m, nx): m even (a coarse plane of a
-    ratio-2 coarsening never straddles the blocks), nx >= 4."""
-    return 2 * (nx // 4) - 1
+    """The separator plane m - 1 of the two blocks [0, m - 1) and [m, nx): m the even number nearest nx / 2
+    (even: a coarse plane of a ratio-2 coarsening never straddles the blocks), nx >= 4."""
+    return 2 * ((nx + 2) // 4) - 1
 
 
 @njit(cache=True, inline="always")

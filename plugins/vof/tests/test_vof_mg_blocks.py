@@ -17,9 +17,10 @@ EPS = 2.3e-16   # a little above the unit round-off 2^-53 = 1.1e-16 times 2 (one
 
 
 def _block_order(nx, ny, nz):
-    """The documented forward order: planes [0, m - 1), then [m, nx), then m - 1 (m = 2 (nx // 4)), each
-    plane in ascending (j, k)."""
-    m = 2 * (nx // 4)
+    """The documented forward order: planes [0, m - 1), then [m, nx), then m - 1 (m the even number nearest
+    nx / 2), each plane in ascending (j, k)."""
+    m = 2 * round(nx / 4 + 1e-9)   # nx / 4 = k + 1/2 rounds up
+    assert m % 2 == 0 and abs(m - nx / 2) <= 1
     planes = list(range(0, m - 1)) + list(range(m, nx)) + [m - 1]
     return [(i, j, k) for i in planes for j in range(ny) for k in range(nz)]
 
@@ -44,7 +45,7 @@ def _gauss_seidel(tx, ty, tz, dinv, b, x, order):
         x[i, j, k] = s * dinv[i, j, k]
 
 
-@pytest.mark.parametrize("shape", [(8, 4, 6), (10, 5, 6), (7, 4, 5), (4, 3, 4)])
+@pytest.mark.parametrize("shape", [(8, 4, 6), (10, 5, 6), (7, 4, 5), (6, 3, 4), (5, 3, 4), (4, 3, 4)])
 def test_block_sweeps_are_gauss_seidel_in_the_documented_order(shape):
     """Forward from zero with the restricted residual, and backward from any x in the reverse order."""
     rng, tx, ty, tz, dinv = random_coefficients(shape, 1)
