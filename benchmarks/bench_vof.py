@@ -51,9 +51,11 @@ time, so it stays serial). On this VM the second core comes and goes: the same 2
 from 6.1 to 9.6 s within an hour, and 28.5 s beside a test run (the threads wait for each other; on a
 busy machine ``NUMBA_NUM_THREADS=1`` is the better choice). The 1-thread run is faster than the serial code before (10.13 s)
 because the threaded predictor's loops compile better (1.4 -> 0.6 ms per step at 2 threads). The
-``--profile 64x24x28`` phases at 2 threads, before -> after (ms per step, load ~1): projection 11.6 -> 8.6-9.0
-(fine-level Gauss-Seidel, restriction, prolongation and CG's vector operations in the two blocks; the
-coarser levels below 4096 cells stay serial), advection 3.7 -> 2.9, predictor 1.46 -> 0.58. The 2-D grids
+``--profile 64x24x28`` phases at 2 threads, serial before -> the final code (ms per step, load 0.8-1.2, two
+runs): projection 11.6 -> 8.5 / 8.3 (fine-level Gauss-Seidel, restriction, prolongation and CG's vector
+operations in the two blocks; the coarser levels below 4096 cells stay serial), advection 3.7 -> 2.1 / 2.1
+(with the momentum transport threaded too it measured 2.9), predictor 1.46 -> 0.41 / 0.39, loads 0.78 ->
+0.75 / 0.73; the whole step 18.2 -> 12.4 ms. The 2-D grids
 keep the serial kernels and the lexicographic solve (threads measured on 128x56 x-z: 12.78 / 9.58 s
 against 10.59 / 10.47 s, no gain; its projection is most of a step), so their results are bit for bit as
 before (4080 steps, F max 44596.09213922 N, F mean 10008.79980940 N). A first, plane-zebra order (even
