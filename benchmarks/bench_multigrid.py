@@ -35,7 +35,14 @@ These figures are at the relative residual 1e-11 on either grid, the default the
 to 1e-9 (``tanksim_vof.multigrid.RTOL_3D``): 64x24x28 17.1 instead of 21.1 iterations per captured solve
 (the case's first 1 s; the whole 2 s run 17.6 instead of 21.5 per step). Eight-lane partial sums in the
 3-D iterations' reductions gave 1.04-1.07x per solve (captured systems, load ~1.7); the threaded solve
-replaced them.
+replaced them. With it (``--repeat 3``, load 1.45):
+
+      grid solves it/solve   ref ms fused ms ref us/it fused us/it  ratio max |dx|/|x|
+    128x56    111     14.7    4.037    1.392     274.3        94.6   2.90      3.3e-16
+  64x24x28     71     17.2   25.716   16.063    1501.5       935.6   1.60      1.8e-12
+  64x24x28 wall ms per solve: lexicographic 11.530 (17.1 it), threads 8.716 (17.2 it): ratio 1.32
+
+(the fused 3-D row in CPU seconds, which count both threads).
 """
 
 from __future__ import annotations

@@ -49,8 +49,8 @@ every result identical on 1 and 2 threads (with the momentum transport threaded 
 7.91 vs 7.99 s in two sessions of four rounds, within this machine's swings, and it doubled its compile
 time, so it stays serial). On this VM the second core comes and goes: the same 2-thread case ran anywhere
 from 6.1 to 9.6 s within an hour, and 28.5 s beside a test run (the threads wait for each other; on a
-busy machine ``NUMBA_NUM_THREADS=1`` is the better choice). The 1-thread run is faster than the serial code before (10.13 s)
-because the threaded predictor's loops compile better (1.4 -> 0.6 ms per step at 2 threads). The
+busy machine ``NUMBA_NUM_THREADS=1`` is the better choice). The 1-thread run (9.33 s) is below the serial
+code's 10.13 s of the round before (another session; not analysed further). The
 ``--profile 64x24x28`` phases at 2 threads, serial before -> the final code (ms per step, load 0.8-1.2, two
 runs): projection 11.6 -> 8.5 / 8.3 (fine-level Gauss-Seidel, restriction, prolongation and CG's vector
 operations in the two blocks; the coarser levels below 4096 cells stay serial), advection 3.7 -> 2.1 / 2.1
@@ -59,12 +59,12 @@ operations in the two blocks; the coarser levels below 4096 cells stay serial), 
 keep the serial kernels and the lexicographic solve (threads measured on 128x56 x-z: 12.78 / 9.58 s
 against 10.59 / 10.47 s, no gain; its projection is most of a step), so their results are bit for bit as
 before (4080 steps, F max 44596.09213922 N, F mean 10008.79980940 N). A first, plane-zebra order (even
-planes, then odd) took 22 instead of 20 iterations per solve on a captured-like system and gained 1.17x;
-the block order keeps the iterations.
+planes, then odd) took 22 instead of 20 iterations per solve on a synthetic 64x24x28 system (water below
+mid-height, air above) and gained at most 1.15x per solve on 2 threads; the block order keeps the 20.
 
 The round before (serial, load 0.4-0.9): 10.28, 1.17, 1.56, 10.13 and 6.59 s; before that (load 0.2-0.9,
-the 3-D grids at rtol 1e-11) 10.77, 1.21, 1.88, 11.97 (21.5 PCG iterations per step) and 7.93 s. At the start of that session, before the fused kernels and the merged
-cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.7x now.
+the 3-D grids at rtol 1e-11) 10.77, 1.21, 1.88, 11.97 (21.5 PCG iterations per step) and 7.93 s. At the
+start of that session, before the fused kernels and the merged cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.7x now.
 OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 10.6x
 this. The 3-D exact projection: 6.81 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
 circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before

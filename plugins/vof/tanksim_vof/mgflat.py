@@ -4,8 +4,9 @@
 :func:`~tanksim_vof.mgkernels.operator_fast` written for the x-z plane (ny = 1) and the y-z plane
 (nx = 1): the flat axis's loop and its never-taken index tests dropped, every remaining term added in
 the same order, so the results are bit-identical to the 3-D kernels' on the same arrays (a 2-D grid's
-numbers stay as they were). Measured on 64x1x28 (the paper study's grid), isolated: 1.2x, 1.4x and
-1.8x faster (``benchmarks/bench_multigrid.py``'s solves: see its docstring). The recurrence of the
+numbers stay as they were). Measured on 64x1x28 (the paper study's grid), each kernel alone (best of 7
+batches of 3000 calls): 1.1x, 1.4x and 1.7x faster; whole captured solves 1.13-1.5x
+(``benchmarks/bench_vof.py``'s docstring). The recurrence of the
 backward sweep is written out in each kernel, not shared through an inline helper: arrays passed to a
 helper per line or cell cost numba a reference count each time (an operator written with a per-cell
 inline stencil measured 29x slower on 64x24x28; a per-line recurrence helper made the backward sweep

@@ -51,8 +51,8 @@ per iteration and no allocation per step; the pre-smoothing sweep (from zero) re
 its residual in the same pass. On a 3-D grid the PCG iterations run on numba's threads
 (:mod:`tanksim_vof.mgplanes`: Gauss-Seidel in two blocks of x-planes, plane-wise sums; results
 independent of the thread count; 1.3-1.5x faster per solve than the lexicographic iteration on 2
-threads, captured and synthetic 64x24x28 systems, the same iterations). ``fused=False`` keeps the earlier level-by-level Python
-driver with a dense LAPACK Cholesky as a reference: the same iterations and the same
+threads, captured and synthetic 64x24x28 systems, the same iterations). ``fused=False`` keeps
+the earlier level-by-level Python driver with a dense LAPACK Cholesky as a reference: the same iterations and the same
 solution to round-off, ~3x slower per iteration on 128x56 and ~2.4x on 64x24x28 as measured
 on a loaded machine (benchmarks/bench_multigrid.py).
 """

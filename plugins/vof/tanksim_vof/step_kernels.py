@@ -15,9 +15,10 @@ numpy checks of the backend), so the results are bit-identical; what changes is 
   volume) in one pass, without numpy temporaries.
 
 Kernels are ``@njit(cache=True)`` without fastmath (bit-for-bit deterministic), serial: on the
-2-core machine a 7168-cell x-z grid is too small for threads to pay. Their cell loops are written
-with ``prange`` (a ``range`` here), so that :mod:`tanksim_vof.threads` can compile threaded copies
-for 3-D grids, which give the same numbers.
+2-core machine a 7168-cell x-z grid is too small for threads to pay. The predictor's face loop, and
+the box's VOF sweep kernels it calls (advection, plic, momentum.face_momentum), are written with
+``prange`` (a ``range`` here), so that :mod:`tanksim_vof.threads` can compile threaded copies for 3-D
+grids, which give the same numbers.
 """
 
 from __future__ import annotations
