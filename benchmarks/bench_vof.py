@@ -64,7 +64,8 @@ mid-height, air above) and gained at most 1.15x per solve on 2 threads; the bloc
 
 The round before (serial, load 0.4-0.9): 10.28, 1.17, 1.56, 10.13 and 6.59 s; before that (load 0.2-0.9,
 the 3-D grids at rtol 1e-11) 10.77, 1.21, 1.88, 11.97 (21.5 PCG iterations per step) and 7.93 s. At the
-start of that session, before the fused kernels and the merged cells, the 128x56 case took 34.9 s on the same machine at load ~0.7 (4080 steps, the same F max): 3.7x now.
+start of that session, before the fused kernels and the merged cells, the 128x56 case took 34.9 s on the
+same machine at load ~0.7 (4080 steps, the same F max): 3.7x now.
 OpenFOAM's interFoam (v1912, serial) takes about 100 s on this machine for the same case and grid: 10.6x
 this. The 3-D exact projection: 6.81 s (the aim 8 s; 56.8 s under load ~6 before the fused kernels). The
 circular tank: 901 steps, 1.02x the box's (24384 and 107.6 s before
