@@ -39,8 +39,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        with terminate_on_sigterm():
-            return int(args.func(args) or 0)
+        with terminate_on_sigterm() as request:
+            code = int(args.func(args) or 0)
+            if request is not None and request.requested:
+                # the signal's exception was swallowed where it landed (a library's catch-all): the
+                # command went on to its end, but the caller asked it to stop and hears so
+                raise Terminated(f"terminated by {request.signal_name}; the command had run to its end")
+            return code
     except Terminated as exc:
         print(f"tanksim: {exc}", file=sys.stderr)
         return EXIT_TERMINATED

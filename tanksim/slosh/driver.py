@@ -22,6 +22,9 @@ blow-up (arithmetic error, non-finite loads) stops the run; the result keeps
 every completed step and says when and why it stopped. The observer hooks
 ``tanksim_run_started / tanksim_step_finished / tanksim_run_finished`` are
 called on the given plugin manager, so a recorder registered there sees the run.
+SIGTERM during the loop is deferred to the end of the step (:mod:`tanksim.sim.signals`): the
+observers hear the end with the result up to then, and :class:`~tanksim.errors.Terminated` is
+raised.
 """
 
 from __future__ import annotations
@@ -34,7 +37,9 @@ from typing import Any, Callable
 
 import numpy as np
 
+from ..errors import Terminated
 from ..fluid.contract import FluidBackend, FluidBackendError, FluidLoads, NonFiniteError, TankMotion
+from ..sim.signals import defer_termination
 from ..validation import require_choice
 
 SERIES_COLUMNS = ("t", "Fx", "Fy", "Fz", "Mx", "My", "Mz")
@@ -129,13 +134,14 @@ def run_slosh(backend: FluidBackend, motion: Callable[[float], TankMotion], t_en
     for obs in observers:
         pm.register(obs)
     try:
-        return _run(backend, motion, t_end, dt, progress, pm, config, start)
+        with defer_termination() as term:
+            return _run(backend, motion, t_end, dt, progress, pm, config, start, term)
     finally:
         for obs in observers:
             pm.unregister(obs)
 
 
-def _run(backend, motion, t_end, dt, progress, pm, config, start) -> SloshResult:
+def _run(backend, motion, t_end, dt, progress, pm, config, start, term) -> SloshResult:
     n_steps = max(1, int(math.ceil(t_end / dt - 1e-9)))
     times = np.minimum(np.arange(n_steps + 1) * dt, t_end)
     run = SloshRun(backend, motion, dict(config or {}))
@@ -184,6 +190,8 @@ def _run(backend, motion, t_end, dt, progress, pm, config, start) -> SloshResult
             pm.hook.tanksim_step_finished(run=run, time_s=float(times[k]))
             if bar is not None:
                 bar.update(1)
+            if term.requested:   # checked between steps: a signal never lands inside a library call
+                raise Terminated(f"terminated by {term.signal_name}")
     except BaseException as exc:  # interrupt or bug: observers still hear the end
         error = exc
         result = _result(backend, times, force, moment, diag, done, exc)

@@ -1,5 +1,6 @@
 """SIGTERM during a run (in this process): the run stops at the end of the step and keeps its result."""
 
+import contextlib
 import signal
 
 import pytest
@@ -71,3 +72,61 @@ def test_in_a_command_a_terminated_run_stops_the_command(previous_handler):
         with pytest.raises(Terminated, match="terminated by SIGTERM"):
             signal.raise_signal(signal.SIGTERM)
     assert previous_handler == []                 # the command's handler took the signals
+
+
+class SwallowedSigterm(SendSigterm):
+    """SIGTERM arriving inside a library call that swallows every exception (as rerun's logging
+    calls do: a Python signal handler's exception raised there becomes a warning)."""
+
+    @hookimpl
+    def tanksim_step_finished(self, run, time_s):
+        try:
+            super().tanksim_step_finished(run, time_s)
+        except Exception:  # noqa: BLE001 - the library's catch-all
+            pass
+
+
+def slosh(observer):
+    from tanksim.fluid import LIQUID_PRESETS, TankGeometry
+    from tanksim.fluid.rigid import RigidBackend
+    from tanksim.plugins import make_plugin_manager
+    from tanksim.slosh import PrescribedMotion, run_slosh
+
+    backend = RigidBackend(TankGeometry(4.0, 1.52, 1.76), LIQUID_PRESETS["water"], 0.5)
+    motion = PrescribedMotion([0.0, 10.0], [[-4.0, 0.0, 0.0], [-4.0, 0.0, 0.0]])
+    return run_slosh(backend, motion, 10.0, 0.01, progress=False, pm=make_plugin_manager(), observers=[observer])
+
+
+@pytest.mark.parametrize("command", [False, True], ids=["library", "command"])
+def test_a_slosh_run_stops_at_the_end_of_the_step_even_when_the_signal_lands_in_a_catch_all(previous_handler,
+                                                                                         command):
+    """The slosh loop defers SIGTERM like the coupled run: a signal arriving inside a library's
+    catch-all (which would swallow the exception raised there) still ends the run after that step,
+    and the observers hear the end with the result up to it."""
+    send = SwallowedSigterm(0.3)
+    with terminate_on_sigterm() if command else contextlib.nullcontext():
+        with pytest.raises(Terminated, match="terminated by SIGTERM"):
+            slosh(send)
+    result, error = send.finished
+    assert isinstance(error, Terminated)
+    assert result.t[-1] == pytest.approx(send.sent_at) and len(result.t) == round(send.sent_at / 0.01) + 1
+    assert previous_handler == ([] if command else [signal.SIGTERM])
+
+
+def test_the_command_exits_143_when_the_signal_was_swallowed_where_it_landed(previous_handler, monkeypatch, capsys):
+    """A SIGTERM taken by the command's handler whose exception a library swallowed: the command
+    runs to its end, then exits with the status of a terminated process, saying so."""
+    from tanksim.cli import backends_cmd, main as cli
+
+    def swallowing(args):
+        try:
+            signal.raise_signal(signal.SIGTERM)
+        except Terminated:
+            pass
+        return 0
+
+    monkeypatch.setattr(backends_cmd, "run", swallowing)
+    assert cli.main(["backends"]) == cli.EXIT_TERMINATED
+    err = capsys.readouterr().err
+    assert err == "tanksim: terminated by SIGTERM; the command had run to its end\n"
+    assert previous_handler == []
