@@ -65,9 +65,11 @@ def one_study(args) -> dict:
     from tanksim.report.paper import run_paper
 
     backends = args.backends.split(",") if args.backends else list(DEFAULT_BACKENDS)
-    original = executor.longest_first
+    original, original_config = executor.longest_first, executor.WORKER_DASK_CONFIG
     if args.order == "given":
         executor.longest_first = lambda jobs: list(range(len(jobs)))
+    if getattr(args, "dask_defaults", False):
+        executor.WORKER_DASK_CONFIG = {}
     try:
         with tempfile.TemporaryDirectory() as out:
             t0 = time.perf_counter()
@@ -75,7 +77,7 @@ def one_study(args) -> dict:
                            log=lambda msg: None)
             total = time.perf_counter() - t0
     finally:
-        executor.longest_first = original
+        executor.longest_first, executor.WORKER_DASK_CONFIG = original, original_config
     walls = defaultdict(float)
     longest = ("", 0.0)
     for key, m in pr.metrics.items():
@@ -97,10 +99,16 @@ def main(argv=None):
     ap.add_argument("--backends", default=None, help="comma-separated (default: the paper's default backends)")
     ap.add_argument("--quick", action="store_true", help="the reduced (CI) study")
     ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--compare-dask-config", action="store_true",
+                    help="alternate the study with Dask's default worker settings and with tanksim's "
+                         "(tanksim.sweep.executor.WORKER_DASK_CONFIG), --repeat rounds; print both and their ratio")
     args = ap.parse_args(argv)
     from tanksim.report.cases import DEFAULT_BACKENDS
 
     warm_up(args.backends.split(",") if args.backends else DEFAULT_BACKENDS)
+    if args.compare_dask_config:
+        compare_dask_config(args)
+        return
     load0 = os.getloadavg()[0]
     rows = [one_study(args) for _ in range(args.repeat)]
     load1 = os.getloadavg()[0]
@@ -118,6 +126,26 @@ def main(argv=None):
     print(f"longest run            {last['longest'][1]:7.1f} s   ({last['longest'][0]})")
     print(f"lower bound of the runs' part on {args.workers} workers: {med['bound']:.1f} s; "
           f"the schedule took {med['runs'] / med['bound']:.2f}x that")
+
+
+def compare_dask_config(args) -> None:
+    """The whole study with Dask's default worker settings and with tanksim's, alternately."""
+    load0 = os.getloadavg()[0]
+    runs = {True: [], False: []}
+    for _ in range(args.repeat):
+        for defaults in (True, False):
+            args.dask_defaults = defaults
+            runs[defaults].append(one_study(args))
+    load1 = os.getloadavg()[0]
+    print(f"tanksim paper{' --quick' if args.quick else ''} on {args.workers} local worker(s), {args.repeat} "
+          f"round(s) alternating, medians; load average {load0:.1f} -> {load1:.1f}")
+    med = {d: {k: statistics.median(r[k] for r in rows) for k in ("total", "sum")} for d, rows in runs.items()}
+    for d, name in ((True, "Dask's defaults"), (False, "tanksim's worker settings")):
+        each = ", ".join(f"{r['total']:.1f}" for r in runs[d])
+        print(f"  {name:26s} whole call {med[d]['total']:6.1f} s (each: {each}), sum of the runs' walls "
+              f"{med[d]['sum']:6.1f} s")
+    print(f"  ratio defaults / tanksim's: whole call {med[True]['total'] / med[False]['total']:.3f}, "
+          f"sum of runs {med[True]['sum'] / med[False]['sum']:.3f}")
 
 
 if __name__ == "__main__":

@@ -28,6 +28,19 @@ WORKER_ENV = {"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_TH
 """Environment of local worker processes: one thread each for numba and BLAS, so that one
 single-threaded worker per core does not oversubscribe the cores."""
 
+WORKER_DASK_CONFIG = {
+    "distributed.worker.profile.enabled": False,            # default on: samples the task's stack every 10 ms
+    "distributed.admin.tick.interval": "1s",                # default 20 ms (the event loop's watchdog)
+    "distributed.worker.memory.monitor-interval": "1s",     # default 100 ms
+    "distributed.admin.system-monitor.interval": "2s",      # default 500 ms
+}
+"""Dask settings of the local cluster's processes: fewer wake-ups of a worker's event loop. Each
+wake-up takes the GIL from the running case (a thread switch, and the case's caches evicted): with
+Dask's defaults a 64x28 vof run made about 750 thread switches and took 1.15-1.25x its time in a
+plain process; with these, about 55 and the plain process's time (``benchmarks/bench_paper.py
+--dask-defaults`` compares). The cost: no statistical profile in the dashboard, memory limits
+checked once a second."""
+
 
 @dataclass(frozen=True)
 class Job:
@@ -157,13 +170,16 @@ def dask_client(client=None, workers: int | None = None, scheduler: str | None =
             log(f"sweep: connected to {scheduler} ({len(c.nthreads())} workers, {cluster_threads(c)} threads)")
             yield c
         return
+    import dask
     from distributed import LocalCluster
 
     n = workers or os.cpu_count() or 1
     bokeh = _has_bokeh()
     dashboard = "127.0.0.1:8787" if bokeh else "127.0.0.1:0"   # loopback only (8787 taken: Dask picks a free port)
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1", env=WORKER_ENV,
-                      dashboard_address=dashboard) as cluster, Client(cluster) as c:
+    with dask.config.set(WORKER_DASK_CONFIG):   # the nannies hand the workers the config of their start
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1", env=WORKER_ENV,
+                               dashboard_address=dashboard)
+    with cluster, Client(cluster) as c:
         link = c.dashboard_link if bokeh else "not available (pip install bokeh for the Dask dashboard)"
         log(f"sweep: local cluster of {n} worker process(es); dashboard: {link}")
         yield c

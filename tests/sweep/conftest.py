@@ -26,11 +26,10 @@ def serial_small(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def local_client():
-    """A real LocalCluster: 2 single-threaded worker processes."""
-    from distributed import Client, LocalCluster
+    """A real LocalCluster as ``--workers 2`` starts it: 2 single-threaded worker processes."""
+    from tanksim.sweep.executor import dask_client
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", env=WORKER_ENV,
-                      dashboard_address="127.0.0.1:0") as cluster, Client(cluster) as client:
+    with dask_client(workers=2, log=lambda msg: None) as client:
         yield client
 
 

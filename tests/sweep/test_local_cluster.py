@@ -45,3 +45,24 @@ def test_a_failing_case_is_recorded_and_the_others_complete(local_client, tmp_pa
     assert "fill_ratio = 1.5 is not allowed" in errors[3]
     assert len(table.failed) == 3
     assert (tmp_path / "s" / "runs" / "backend=pendulum,option.modes=2" / "series.csv").is_file()
+
+
+def _worker_settings(keys):
+    import os
+
+    import dask
+    import numba
+
+    return {k: dask.config.get(k) for k in keys}, os.environ.get("NUMBA_NUM_THREADS"), numba.config.NUMBA_NUM_THREADS
+
+
+def test_the_local_workers_run_with_one_thread_and_a_quiet_event_loop(local_client):
+    """Every worker of the local cluster has the settings it was started with: one numba thread,
+    and Dask's profiler and frequent monitors off (they take the GIL from the running case)."""
+    from tanksim.sweep.executor import WORKER_DASK_CONFIG
+
+    got = local_client.run(_worker_settings, list(WORKER_DASK_CONFIG))
+    assert len(got) == 2
+    for config, env_threads, numba_threads in got.values():
+        assert config == WORKER_DASK_CONFIG
+        assert env_threads == "1" and numba_threads == 1
