@@ -168,3 +168,49 @@ def operator_yz(ty, tz, x, out):
             if k > 0:
                 s += tz[0, j, k] * (xc - x[0, j, k - 1])
             out[0, j, k] = s
+
+
+@njit(cache=True)
+def operator_dot_xz(tx, tz, x, out):
+    """:func:`operator_xz`, returning x . out summed in index order (the dot of
+    :func:`tanksim_vof.mgkernels.dot` in the same pass: its chain of additions overlaps the stencil)."""
+    nx, _, nz = x.shape
+    d = 0.0
+    for i in range(nx):
+        for k in range(nz):
+            xc = x[i, 0, k]
+            s = 0.0
+            if i < nx - 1:
+                s += tx[i + 1, 0, k] * (xc - x[i + 1, 0, k])
+            if i > 0:
+                s += tx[i, 0, k] * (xc - x[i - 1, 0, k])
+            if k < nz - 1:
+                s += tz[i, 0, k + 1] * (xc - x[i, 0, k + 1])
+            if k > 0:
+                s += tz[i, 0, k] * (xc - x[i, 0, k - 1])
+            out[i, 0, k] = s
+            d += xc * s
+    return d
+
+
+@njit(cache=True)
+def operator_dot_yz(ty, tz, x, out):
+    """:func:`operator_yz`, returning x . out summed in index order (see :func:`operator_dot_xz`)."""
+    _, ny, nz = x.shape
+    d = 0.0
+    for j in range(ny):
+        for k in range(nz):
+            xc = x[0, j, k]
+            s = 0.0
+            if j < ny - 1:
+                s += ty[0, j + 1, k] * (xc - x[0, j + 1, k])
+            if j > 0:
+                s += ty[0, j, k] * (xc - x[0, j - 1, k])
+            if k < nz - 1:
+                s += tz[0, j, k + 1] * (xc - x[0, j, k + 1])
+            if k > 0:
+                s += tz[0, j, k] * (xc - x[0, j, k - 1])
+            out[0, j, k] = s
+            d += xc * s
+    return d
+

@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .mgflat import (gs_backward_xz, gs_backward_yz, gs_zero_restrict_xz, gs_zero_restrict_yz, operator_xz,
-                     operator_yz)
+from .mgflat import (gs_backward_xz, gs_backward_yz, gs_zero_restrict_xz, gs_zero_restrict_yz, operator_dot_xz,
+                     operator_dot_yz, operator_xz, operator_yz)
 
 
 @njit(cache=True, error_model="numpy")  # rho > 0: no zero-division check, so the loops vectorise
@@ -569,6 +569,17 @@ def _operator(tx, ty, tz, x, out):
         operator_fast(tx, ty, tz, x, out)
 
 
+@njit(cache=True, inline="always")
+def _operator_dot(tx, ty, tz, x, out):
+    """out = A x and x . out (:func:`dot`'s order): fused on a 2-D grid (:mod:`tanksim_vof.mgflat`)."""
+    if x.shape[1] == 1:
+        return operator_dot_xz(tx, tz, x, out)
+    if x.shape[0] == 1:
+        return operator_dot_yz(ty, tz, x, out)
+    operator_fast(tx, ty, tz, x, out)
+    return dot(x, out)
+
+
 @njit(cache=True)
 def vcycle(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, omega, sweeps, tmp, r, z):
     """z = M^{-1} r: one symmetric V-cycle (level 0 works on r and z themselves)."""
@@ -625,8 +636,7 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     d[:] = z
     df, zf = d.ravel(), z.ravel()
     for it in range(1, max_iter + 1):
-        _operator(tx, ty, tz, d, q)
-        alpha = rz / dot(d, q)
+        alpha = rz / _operator_dot(tx, ty, tz, d, q)
         rr = cg_update(x, r, d, q, alpha)
         if rr <= tol * tol:
             return it
