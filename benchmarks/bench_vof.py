@@ -11,7 +11,7 @@ Cases: box tank 4 m long, 2 m wide, 1.76 m high, half full of water, driven in 1
     python benchmarks/bench_vof.py [--repeat 3]    # all cases, median wall time of --repeat runs
     python benchmarks/bench_vof.py --skip-3d       # 2-D only
     python benchmarks/bench_vof.py --solver split  # force one solver for every case
-    python benchmarks/bench_vof.py --profile [GRID] [--plane yz] [--sim 2]   # per-phase breakdown of one case
+    python benchmarks/bench_vof.py --profile [GRID] [--plane yz] [--sim 2] [--vehicle-dt 0.01]   # phases of one case
 
 Prints wall seconds (median over --repeat), time steps taken (internal sub-steps), cell-updates
 per second (cells x steps / wall s), wall seconds per simulated second and milliseconds per
@@ -237,7 +237,8 @@ PHASES = (("_stable_dt", "step size (stable dt)"), ("_transport", "advection: vo
           ("_check", "checks (finite, bounds, volume)"), ("_step_loads", "loads (effective p + wall loads)"))
 
 
-def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None = None, tank=TANK) -> dict:
+def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None = None, tank=TANK,
+            vehicle_dt_s: float = 0.01) -> dict:
     """Wall seconds per phase of one case, timed with perf_counter around the backend's phase methods
     (wrapped on the instance); ``advance (rest)`` is advance's own Python (sub-stepping, history, snapshot)."""
     b = _backend(grid, solver, plane, tank)
@@ -255,17 +256,17 @@ def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None =
     for name, _ in PHASES:
         setattr(b, name, timer(name, getattr(b, name)))
     t0 = time.perf_counter()
-    f_max, f_mean = _drive(b, t_end_s, 0.01, plane == "yz")
+    f_max, f_mean = _drive(b, t_end_s, vehicle_dt_s, plane == "yz")
     wall = time.perf_counter() - t0
     its = getattr(b.proj, "iterations", 0)
     return {"wall_s": wall, "steps": b.steps, "spent": spent, "iterations": its, "cells": b.grid.n_cells,
             "f_max_N": f_max, "f_mean_N": f_mean}
 
 
-def print_profile(grid, t_end_s, solver, plane):
-    r = profile(grid, t_end_s, solver, plane)
+def print_profile(grid, t_end_s, solver, plane, vehicle_dt_s=0.01):
+    r = profile(grid, t_end_s, solver, plane, vehicle_dt_s=vehicle_dt_s)
     n = r["steps"]
-    print(f"profile of {grid} {plane or ''} over {t_end_s} s: {n} steps, {r['cells']} cells, wall {r['wall_s']:.2f} s, "
+    print(f"profile of {grid} {plane or ''} over {t_end_s} s in {vehicle_dt_s * 1e3:g} ms calls: {n} steps, {r['cells']} cells, wall {r['wall_s']:.2f} s, "
           f"{1e3 * r['wall_s'] / n:.3f} ms/step, PCG it/step {r['iterations'] / n:.1f}, "
           f"F max {r['f_max_N']:.0f} N, F mean {r['f_mean_N']:.1f} N; load average {os.getloadavg()[0]:.1f}")
     print(f"{'phase':<48} {'s':>7} {'ms/step':>8} {'%':>5}")
@@ -297,13 +298,15 @@ def main(argv=None):
                          "--plane yz, or a 3-D grid)")
     ap.add_argument("--plane", choices=("xz", "yz"), default=None, help="the plane of the --profile case")
     ap.add_argument("--sim", type=float, default=None, help="simulated seconds of the --profile case (default 2)")
+    ap.add_argument("--vehicle-dt", type=float, default=0.01, metavar="S",
+                    help="the --profile case's call interval (a vehicle step) [s] (default 0.01; the paper study: 0.003)")
     args = ap.parse_args(argv)
     run("16x8", 0.05, args.solver)  # warm-up (numba compile / cache load)
     run("16x8", 0.05, args.solver, plane="yz")
     run("8x6x6", 0.05, "split")
     if args.profile:
         plane = "yz" if args.plane == "yz" else None
-        print_profile(args.profile, args.sim or 2.0, args.solver, plane)
+        print_profile(args.profile, args.sim or 2.0, args.solver, plane, args.vehicle_dt)
         return
     cases = [("128x56", 8.0, args.solver, None, TANK), ("64x64", 4.0, args.solver, "yz", TANK),
              ("64x64", 4.0, args.solver, "yz", CIRCULAR)]

@@ -63,7 +63,7 @@ from .surface import surface_mesh
 from .cutcells import bulkhead_aligned_cells, cut_courant_factors, width_inertia_kgm2
 from .merging import kernel_args as merging_kernel_args
 from . import threads
-from .step_kernels import advect_transport, predict_all, properties, scan_fields
+from .step_kernels import abs_maxima, advect_transport, predict_all, properties, scan_fields
 from .walls import WALL_MODELS
 
 AIR_DENSITY_KGPM3 = 1.2
@@ -246,6 +246,8 @@ class VofBackend(FluidBackend):
             self.proj = SplitProjection(g, min(self.rho_air, self.rho_liq))
         self.h = g.spacing
         self.ext = np.array([g.lx, g.ly, g.lz])
+        self._half_diagonal_m = 0.5 * float(np.linalg.norm(self.ext))   # bounds |r| in the tank (step size)
+        self._h_min_m = float(self.h.min())
         self.xc, self.yc, self.zc = g.centres(0), g.centres(1), g.centres(2)
         self._sums = np.zeros(12)
         self._load_buf = np.zeros(6)
@@ -371,22 +373,24 @@ class VofBackend(FluidBackend):
         om = np.ascontiguousarray(motion.angular_velocity_radps, dtype=float)
         return G, al, om
 
-    def _stable_dt(self, G, al, om):
-        """The adaptive step [s] (module docstring). Cut cells: the Courant speeds are each face's |u| times
+    def _accel_bound(self, G, al, om):
+        """max |g - a + alpha x r + omega x (omega x r)| over the tank [m/s^2], bounded with |r| <= half
+        its diagonal (the step size's body-force term; one value per call of :meth:`advance`)."""
+        rmax = self._half_diagonal_m
+        return float(np.linalg.norm(G) + np.linalg.norm(al) * rmax + np.dot(om, om) * rmax)
+
+    def _stable_dt(self, gmax):
+        """The adaptive step [s] (module docstring) under the body-force bound ``gmax`` (:meth:`_accel_bound`). Cut cells: the Courant speeds are each face's |u| times
         max(1, a_f / min(Theta_L, Theta_R)), small cells counted with their merged group's open volume, and the
         cut cells' inflow through both faces along an axis (:meth:`tanksim_vof.merging.CellMerging.courant_speeds`)."""
         h = self.h
-        # max |q| without the temporary of np.abs(q)
         if self._face_courant is None:
-            umax = tuple(max(float(q.max()), -float(q.min())) * kf for q, kf in zip((self.u, self.v, self.w),
-                                                                                     self._cut_courant))
+            umax = abs_maxima(self.u, self.v, self.w, self._cut_courant)
         else:  # cut cells: each face's |u| a_f / min(Theta_L, Theta_R) (merged groups' Theta), two-sided inflow
             umax = self.geo.merging.courant_speeds(self.u, self.v, self.w)
         C = sum(um / hh for um, hh in zip(umax, h))
         V = self._visc_rate
-        rmax = 0.5 * float(np.linalg.norm(self.ext))
-        gmax = float(np.linalg.norm(G) + np.linalg.norm(al) * rmax + np.dot(om, om) * rmax)
-        Gt = gmax / float(h.min())
+        Gt = gmax / self._h_min_m
         cv = C + V
         den = cv + math.sqrt(cv * cv + 4.0 * Gt)
         dt = self.cfl * 2.0 / den if den > 0.0 else self.max_dt_s
@@ -506,6 +510,7 @@ class VofBackend(FluidBackend):
             raise RuntimeError("vof: call initialize(motion) before advance()")
         dt_s = require_positive("dt_s", dt_s)
         G, al, om = self._body(motion)
+        gmax = self._accel_bound(G, al, om)
         t0 = self._t_call
         t_end = t0 + dt_s
         tol = 1e-9 * dt_s
@@ -517,7 +522,7 @@ class VofBackend(FluidBackend):
                 remaining = t_end - self.time_s
                 if remaining <= tol:
                     break
-                h = self._stable_dt(G, al, om)
+                h = self._stable_dt(gmax)
                 if h < self.min_dt_s:
                     self._fail_dt(h)
                 if dt_s < 0.5 * h:

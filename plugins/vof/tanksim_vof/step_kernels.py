@@ -223,6 +223,31 @@ def _all_finite(a):
 
 
 @njit(cache=True)
+def abs_maxima(u, v, w, factors):
+    """(max |u| factors[0], max |v| factors[1], max |w| factors[2]) [m/s]: the Courant speeds of
+    :meth:`tanksim_vof.backend.VofBackend._stable_dt` in one call (a maximum is exact in any order:
+    the same numbers as numpy's max and min)."""
+    return (_abs_max(u) * factors[0], _abs_max(v) * factors[1], _abs_max(w) * factors[2])
+
+
+@njit(cache=True, inline="always")
+def _abs_max(a):
+    """max |a|: four running maxima side by side (one would wait on its own comparison every element)."""
+    f = a.ravel()
+    n = f.shape[0]
+    m0 = m1 = m2 = m3 = 0.0
+    n4 = n - n % 4
+    for c in range(0, n4, 4):
+        m0 = max(m0, abs(f[c]))
+        m1 = max(m1, abs(f[c + 1]))
+        m2 = max(m2, abs(f[c + 2]))
+        m3 = max(m3, abs(f[c + 3]))
+    for c in range(n4, n):
+        m0 = max(m0, abs(f[c]))
+    return max(max(m0, m1), max(m2, m3))
+
+
+@njit(cache=True)
 def scan_fields(p, u, v, w, f, theta, use_theta):
     """(0 if p, u, v, w, f are all finite else 1 + the index of the first non-finite one,
     min f, max f, sum f (or sum f theta if ``use_theta``)), in one pass each."""

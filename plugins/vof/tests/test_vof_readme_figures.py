@@ -27,6 +27,6 @@ def test_wall_loads_match_the_momentum_balance_to_the_readme_figure():
     """0.12 % (measured 0.116 % max and 0.120 % rms of the x load, 0.120 % in z): both below
     0.15 % (the printed figure rounds to 0.1 or 0.2 beyond it)."""
     e = balance_errors(*run_pulse())
-    (ex, scale_x, rms_x), (ez, scale_z, rms_z) = e[0], e[2]
+    (ex, scale_x, rms_x), (_, _, rms_z) = e[0], e[2]
     assert ex / scale_x < 1.5e-3 and rms_x < 1.5e-3
     assert rms_z < 1.5e-3

@@ -148,6 +148,22 @@ def test_scan_fields_finds_what_numpy_finds():
         a.flat[3] = keep
 
 
+@pytest.mark.parametrize("shape", [(5, 1, 4), (3, 1, 7), (2, 3, 5), (1, 1, 3)])
+def test_abs_maxima_are_numpys_maxima(shape):
+    """The step size's Courant speeds, max |q| times its factor, equal numpy's max(q.max(), -q.min())
+    exactly (a maximum has no rounding) whatever the length's remainder by the kernel's four lanes;
+    the largest |q| placed last, negative, and alone in an all-negative array."""
+    rng = np.random.default_rng(sum(shape))
+    factors = np.array([1.0, 0.75, 2.5])
+    arrays = [rng.normal(size=shape) for _ in range(3)]
+    arrays[1].flat[-1] = -10.0                  # the largest magnitude in the remainder, negative
+    arrays[2] = -np.abs(arrays[2]) - 0.1        # no positive value at all
+    expected = tuple(max(float(q.max()), -float(q.min())) * k for q, k in zip(arrays, factors))
+    assert step_kernels.abs_maxima(*arrays, factors) == expected
+    zeros = [np.zeros(shape)] * 3
+    assert step_kernels.abs_maxima(*zeros, factors) == (0.0, 0.0, 0.0)
+
+
 def _run(grid, **opts):
     b = VofBackend(TANK, LIQUID_PRESETS["water"], 0.5, grid=grid, **opts)
     b.initialize(TankMotion.at_rest())
