@@ -266,7 +266,8 @@ def profile(grid: str, t_end_s: float, solver: str = "auto", plane: str | None =
 def print_profile(grid, t_end_s, solver, plane, vehicle_dt_s=0.01):
     r = profile(grid, t_end_s, solver, plane, vehicle_dt_s=vehicle_dt_s)
     n = r["steps"]
-    print(f"profile of {grid} {plane or ''} over {t_end_s} s in {vehicle_dt_s * 1e3:g} ms calls: {n} steps, {r['cells']} cells, wall {r['wall_s']:.2f} s, "
+    print(f"profile of {grid} {plane or ''} over {t_end_s} s in {vehicle_dt_s * 1e3:g} ms calls: {n} steps, "
+          f"{r['cells']} cells, wall {r['wall_s']:.2f} s, "
           f"{1e3 * r['wall_s'] / n:.3f} ms/step, PCG it/step {r['iterations'] / n:.1f}, "
           f"F max {r['f_max_N']:.0f} N, F mean {r['f_mean_N']:.1f} N; load average {os.getloadavg()[0]:.1f}")
     print(f"{'phase':<48} {'s':>7} {'ms/step':>8} {'%':>5}")
@@ -299,7 +300,7 @@ def main(argv=None):
     ap.add_argument("--plane", choices=("xz", "yz"), default=None, help="the plane of the --profile case")
     ap.add_argument("--sim", type=float, default=None, help="simulated seconds of the --profile case (default 2)")
     ap.add_argument("--vehicle-dt", type=float, default=0.01, metavar="S",
-                    help="the --profile case's call interval (a vehicle step) [s] (default 0.01; the paper study: 0.003)")
+                    help="the --profile case's call interval (a vehicle step) [s] (default 0.01; the paper: 0.003)")
     args = ap.parse_args(argv)
     run("16x8", 0.05, args.solver)  # warm-up (numba compile / cache load)
     run("16x8", 0.05, args.solver, plane="yz")

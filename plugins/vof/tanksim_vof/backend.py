@@ -380,7 +380,8 @@ class VofBackend(FluidBackend):
         return float(np.linalg.norm(G) + np.linalg.norm(al) * rmax + np.dot(om, om) * rmax)
 
     def _stable_dt(self, gmax):
-        """The adaptive step [s] (module docstring) under the body-force bound ``gmax`` (:meth:`_accel_bound`). Cut cells: the Courant speeds are each face's |u| times
+        """The adaptive step [s] (module docstring) under the body-force bound ``gmax`` (:meth:`_accel_bound`).
+        Cut cells: the Courant speeds are each face's |u| times
         max(1, a_f / min(Theta_L, Theta_R)), small cells counted with their merged group's open volume, and the
         cut cells' inflow through both faces along an axis (:meth:`tanksim_vof.merging.CellMerging.courant_speeds`)."""
         h = self.h
