@@ -10,7 +10,7 @@ OUT    ?= out
 
 PYPROJECTS := pyproject.toml plugins/pendulum/pyproject.toml plugins/vof/pyproject.toml viz/pyproject.toml
 
-.PHONY: setup demo test bench clean
+.PHONY: setup demo test bench clean clean-cache
 
 setup: $(STAMP)
 
@@ -31,3 +31,6 @@ bench: $(STAMP)
 
 clean:   # the environment only; results in $(OUT) stay
 	rm -rf $(VENV)
+
+clean-cache:   # numba's compiled kernels (rebuilt on the next run); see README "Troubleshooting"
+	find . -path ./$(VENV) -prune -o -path '*/__pycache__/*.nb[ic]' -print -delete

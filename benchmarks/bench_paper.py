@@ -35,9 +35,30 @@ machine (load average 1.0 -> 2.6), the code before them, then after:
     before             108.6 s    106.7 s      201.9 s   189.6 s   24.7 s  100.9 s    1.06
     after               97.8 s     95.8 s      181.2 s   167.5 s   22.4 s   90.6 s    1.06
 
-(96.8 s in a run just before, load 0.9 -> 2.2). The aim of 75 s is not reached: the runs' lower bound is
-90.6 s, the vof runs 92 % of the run time, and half of a 64x28 coupled run is its pressure solve at the 2-D
-grids' tolerance, whose numbers the paper regression holds (tests/report/test_paper_regression.py).
+(96.8 s in a run just before, load 0.9 -> 2.2).
+
+A case ran 1.15-1.25x slower on a Dask worker than in a plain process (a 64x28 vof stop: 2.0-2.2 s
+against 1.7-1.85 s), its thread switching about 750 times per run: each wake-up of the worker's event
+loop (Dask's statistical profiler every 10 ms, the 20 ms tick, the 100 ms memory monitor) takes the GIL
+from the case and evicts its caches. The local cluster's workers now start with those slowed or off
+(``tanksim.sweep.executor.WORKER_DASK_CONFIG``): about 55 switches, the plain process's time.
+``--compare-dask-config --repeat 2``, alternately (load 0.5 -> 2.3):
+
+    worker settings     whole call          sum of the runs' walls
+    Dask's defaults        106.9 s (112.3, 101.5)      199.8 s
+    tanksim's               90.5 s (89.9, 91.2)        168.9 s      ratio 1.18 (whole call and sum)
+
+Then, one after the other (``--repeat 2`` each, load 0.5-0.7 -> 1.9-2.2; not alternated, so read the
+steps, not the decimals):
+
+    code                                         whole call  sum of runs  vof runs  longest  bound
+    the worker settings                              89.1 s      164.9 s   153.0 s   19.3 s  82.4 s
+    + the 2-D operator and CG's dot in one pass      78.5 s      145.7 s   134.1 s   18.7 s  72.8 s
+    + the step size's maxima in one call             75.1 s      139.6 s   128.4 s   17.9 s  69.8 s
+
+(each study 76.0 and 74.1 s for the last row.) Every result is bit-identical throughout: the paper
+regression's vof case (tests/report/test_paper_regression.py) gives the very numbers of the code before
+these changes (stop 87.63266540428256 m, peak F_Lx 18532.817594029842 N, mean 12307.061640932021 N).
 """
 
 from __future__ import annotations
