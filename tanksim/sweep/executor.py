@@ -38,7 +38,7 @@ WORKER_DASK_CONFIG = {
 wake-up takes the GIL from the running case (a thread switch, and the case's caches evicted): with
 Dask's defaults a 64x28 vof run made about 750 thread switches and took 1.15-1.25x its time in a
 plain process; with these, about 55 and the plain process's time (``benchmarks/bench_paper.py
---dask-defaults`` compares). The cost: no statistical profile in the dashboard, memory limits
+--compare-dask-config`` compares). The cost: no statistical profile in the dashboard, memory limits
 checked once a second."""
 
 
