@@ -1,7 +1,7 @@
 """The fused multigrid solve's sweeps and operator on a 2-D grid (one flat axis of one cell).
 
 :func:`tanksim_vof.mgkernels.gs_zero_restrict`, :func:`~tanksim_vof.mgkernels.gs_backward` and
-:func:`~tanksim_vof.mgkernels.operator_fast` written for the x-z plane (ny = 1) and the y-z plane
+:func:`~tanksim_vof.mgkernels.operator_fast` (with CG's dot) written for the x-z plane (ny = 1) and the y-z plane
 (nx = 1): the flat axis's loop and its never-taken index tests dropped, every remaining term added in
 the same order, so the results are bit-identical to the 3-D kernels' on the same arrays (a 2-D grid's
 numbers stay as they were). Measured on 64x1x28 (the paper study's grid), each kernel alone (best of 7
@@ -145,46 +145,8 @@ def gs_backward_yz(ty, tz, dinv, b, x, tmp):
 
 
 @njit(cache=True)
-def operator_xz(tx, tz, x, out):
-    """out = A x on an x-z grid (ny = 1)."""
-    nx, _, nz = x.shape
-    for i in range(nx):
-        for k in range(nz):
-            xc = x[i, 0, k]
-            s = 0.0
-            if i < nx - 1:
-                s += tx[i + 1, 0, k] * (xc - x[i + 1, 0, k])
-            if i > 0:
-                s += tx[i, 0, k] * (xc - x[i - 1, 0, k])
-            if k < nz - 1:
-                s += tz[i, 0, k + 1] * (xc - x[i, 0, k + 1])
-            if k > 0:
-                s += tz[i, 0, k] * (xc - x[i, 0, k - 1])
-            out[i, 0, k] = s
-
-
-@njit(cache=True)
-def operator_yz(ty, tz, x, out):
-    """out = A x on a y-z grid (nx = 1)."""
-    _, ny, nz = x.shape
-    for j in range(ny):
-        for k in range(nz):
-            xc = x[0, j, k]
-            s = 0.0
-            if j < ny - 1:
-                s += ty[0, j + 1, k] * (xc - x[0, j + 1, k])
-            if j > 0:
-                s += ty[0, j, k] * (xc - x[0, j - 1, k])
-            if k < nz - 1:
-                s += tz[0, j, k + 1] * (xc - x[0, j, k + 1])
-            if k > 0:
-                s += tz[0, j, k] * (xc - x[0, j, k - 1])
-            out[0, j, k] = s
-
-
-@njit(cache=True)
 def operator_dot_xz(tx, tz, x, out):
-    """:func:`operator_xz`, returning x . out summed in index order (the dot of
+    """out = A x on an x-z grid (ny = 1), returning x . out summed in index order (the dot of
     :func:`tanksim_vof.mgkernels.dot` in the same pass: its chain of additions overlaps the stencil)."""
     nx, _, nz = x.shape
     d = 0.0
@@ -207,7 +169,7 @@ def operator_dot_xz(tx, tz, x, out):
 
 @njit(cache=True)
 def operator_dot_yz(ty, tz, x, out):
-    """:func:`operator_yz`, returning x . out summed in index order (see :func:`operator_dot_xz`)."""
+    """out = A x on a y-z grid (nx = 1), returning x . out summed in index order (see :func:`operator_dot_xz`)."""
     _, ny, nz = x.shape
     d = 0.0
     for j in range(ny):

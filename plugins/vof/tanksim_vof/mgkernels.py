@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from .mgflat import (gs_backward_xz, gs_backward_yz, gs_zero_restrict_xz, gs_zero_restrict_yz, operator_dot_xz,
-                     operator_dot_yz, operator_xz, operator_yz)
+                     operator_dot_yz)
 
 
 @njit(cache=True, error_model="numpy")  # rho > 0: no zero-division check, so the loops vectorise
@@ -559,17 +559,6 @@ def _backward(tx, ty, tz, dinv, b, x, tmp):
 
 
 @njit(cache=True, inline="always")
-def _operator(tx, ty, tz, x, out):
-    """:func:`operator_fast`, by :mod:`tanksim_vof.mgflat`'s kernel on a 2-D grid (the same numbers)."""
-    if x.shape[1] == 1:
-        operator_xz(tx, tz, x, out)
-    elif x.shape[0] == 1:
-        operator_yz(ty, tz, x, out)
-    else:
-        operator_fast(tx, ty, tz, x, out)
-
-
-@njit(cache=True, inline="always")
 def _operator_dot(tx, ty, tz, x, out):
     """out = A x and x . out (:func:`dot`'s order): fused on a 2-D grid (:mod:`tanksim_vof.mgflat`)."""
     if x.shape[1] == 1:
@@ -622,7 +611,7 @@ def pcg_solve(shp, rat, of, oc, TX, TY, TZ, DINV, B, X, lb, label, count, sums, 
     tx = _faces(TX, of, shp, 0, 0)
     ty = _faces(TY, of, shp, 0, 1)
     tz = _faces(TZ, of, shp, 0, 2)
-    _operator(tx, ty, tz, x, q)
+    _operator_dot(tx, ty, tz, x, q)
     rf, bf, qf = r.ravel(), b.ravel(), q.ravel()
     for n in range(rf.shape[0]):
         rf[n] = bf[n] - qf[n]

@@ -31,13 +31,10 @@ def test_flat_kernels_equal_the_general_kernels(shape):
      else F.gs_backward_yz(ty, tz, dinv, b, x, np.zeros(shape[2])))
     assert np.array_equal(x, x_ref)
     assert not np.array_equal(x, start)
-    out_ref, out = np.zeros(shape), np.zeros(shape)
+    # the operator, with the dot of its input and output in the same pass: the same A x, and the dot's
+    # sum in index order (mgkernels.dot), to the last bit
+    out_ref, out = np.zeros(shape), np.full(shape, np.nan)
     K.operator_fast(tx, ty, tz, start, out_ref)
-    F.operator_xz(tx, tz, start, out) if xz else F.operator_yz(ty, tz, start, out)
-    assert np.array_equal(out, out_ref)
-    # the operator with the dot of its input and output in the same pass: the same q, and the dot's sum
-    # in index order (mgkernels.dot), to the last bit
-    out = np.full(shape, np.nan)
     got = F.operator_dot_xz(tx, tz, start, out) if xz else F.operator_dot_yz(ty, tz, start, out)
     assert np.array_equal(out, out_ref)
     assert got == K.dot(start, out_ref)
