@@ -15,7 +15,7 @@ inline stencil measured 29x slower on 64x24x28; a per-line recurrence helper mad
 :func:`operator_dot_xz` / :func:`operator_dot_yz` also return CG's d . A d, summed in the pass that
 computes A d, in the index order of :func:`tanksim_vof.mgkernels.dot` (the same number): the sum's
 chain of dependent additions runs beside the stencil instead of in a second pass. Captured solves
-(the 64x28 grid's first 1.5 s and 128x56's first 0.5 s of the bench case, best of 9 rounds, every
+(the 64x28 grid's first 1.5 s and 128x56's first 0.5 s of the bench case, medians of 7 to 9 rounds, every
 solution bit-identical): 64x28 0.350 -> 0.318 ms per solve, 128x56 1.316 -> 1.256 ms. Tried and
 dropped (the same numbers, no gain worth the code): two x-lines of the forward sweep side by side
 (0.318 -> 0.324 ms on 64x28, 1.25 -> 1.23 ms on 128x56), the CG update fused into the V-cycle's first
