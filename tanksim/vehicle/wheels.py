@@ -75,6 +75,8 @@ DAMPING_HYSTERESIS = 0.05
 TIRE_FORCES = None  # bound to each model's force kernel by specialise()
 TIRE_PREPARE = None  # bound to the model's prepare kernel, or _prepare_any (wheel_step_kernel_for)
 TIRE_AT = None       # bound to the model's prepared force kernel, or _forces_at_any
+TIRE_AT_X = None     # bound to the model's prepared longitudinal kernel, or _longitudinal_at_any
+TIRE_AT_Y = None     # bound to the model's prepared lateral kernel, or _lateral_at_any
 
 
 def _prepare_any(p, Fz, alpha, vx):
@@ -87,25 +89,26 @@ def _forces_at_any(p, q, kappa):
     return TIRE_FORCES(p, q[0], kappa, q[1], q[2])
 
 
-def _wheel_forces(p, Fz, kappa, alpha, vx, ntire):
-    """Fx, Fy, My of a wheel of ``ntire`` identical tires sharing the load Fz."""
-    Fx, Fy, My = TIRE_FORCES(p, Fz / ntire, kappa, alpha, vx)
-    return ntire * Fx, ntire * Fy, ntire * My
+def _longitudinal_at_any(p, q, kappa):
+    """Fx, My of ``TIRE_AT`` (a model without a longitudinal-only kernel)."""
+    Fx, _, My = TIRE_AT(p, q, kappa)
+    return Fx, My
 
 
-def _wheel_forces_at(p, q, kappa, ntire):
-    """:func:`_wheel_forces` at slip ``kappa`` for ``q = TIRE_PREPARE(p, Fz / ntire, alpha, vx)``."""
-    Fx, Fy, My = TIRE_AT(p, q, kappa)
-    return ntire * Fx, ntire * Fy, ntire * My
+def _lateral_at_any(p, q, kappa):
+    """Fy of ``TIRE_AT`` (a model without a lateral-only kernel)."""
+    return TIRE_AT(p, q, kappa)[1]
 
 
 def _tire_torque(p, q, omega, r, vx, d, ntire, hold, drive):
-    """(T_tire [N m], Fx, Fy, My, kappa) of one wheel at spin rate omega (its load, slip angle and
+    """(T_tire [N m], Fx, My, kappa) of one wheel at spin rate omega (its load, slip angle and
     speed prepared in ``q``), the drive torque ``drive`` [N m] included; hold = 1 adds a drive torque
-    cancelling the rolling-resistance moment (speed held), 0 none."""
+    cancelling the rolling-resistance moment (speed held), 0 none. The side force is not needed
+    for the spin and is left out (the spin solve evaluates it once, at its result)."""
     kappa = (omega * r - vx) / d
-    Fx, Fy, My = _wheel_forces_at(p, q, kappa, ntire)
-    return -r * Fx + (1.0 - hold) * My + drive, Fx, Fy, My, kappa
+    Fx, My = TIRE_AT_X(p, q, kappa)
+    Fx, My = ntire * Fx, ntire * My
+    return -r * Fx + (1.0 - hold) * My + drive, Fx, My, kappa
 
 
 def _spin_step(p, q, w0, m, r, vx, d, ntire, hold, brake, drive):
@@ -119,14 +122,14 @@ def _spin_step(p, q, w0, m, r, vx, d, ntire, hold, brake, drive):
         Tb = 0.0
     else:
         # stick: the torque that holds the wheel at rest, if the brake can supply it
-        T0, Fx, Fy, My, kappa = _tire_torque(p, q, 0.0, r, vx, d, ntire, hold, drive)
+        T0, Fx, My, kappa = _tire_torque(p, q, 0.0, r, vx, d, ntire, hold, drive)
         Tb = -m * w0 - T0
         if abs(Tb) <= brake:
-            return 0.0, Tb, Fx, Fy, My, kappa, 0.0
+            return 0.0, Tb, Fx, ntire * TIRE_AT_Y(p, q, kappa), My, kappa, 0.0
         Tb = brake if Tb > 0.0 else -brake      # slipping; the wheel turns against T_b
     # chord Newton from the last spin rate: one slope, then cheap iterations
     wn = w0
-    T, Fx, Fy, My, kappa = _tire_torque(p, q, wn, r, vx, d, ntire, hold, drive)
+    T, Fx, My, kappa = _tire_torque(p, q, wn, r, vx, d, ntire, hold, drive)
     h = 1e-6 * max(1.0, abs(wn))
     slope = (_tire_torque(p, q, wn + h, r, vx, d, ntire, hold, drive)[0] - T) / h
     dg = m - slope
@@ -135,10 +138,10 @@ def _spin_step(p, q, w0, m, r, vx, d, ntire, hold, brake, drive):
     for _ in range(50):
         step = (m * (wn - w0) - T - Tb) / dg
         wn -= step
-        T, Fx, Fy, My, kappa = _tire_torque(p, q, wn, r, vx, d, ntire, hold, drive)
+        T, Fx, My, kappa = _tire_torque(p, q, wn, r, vx, d, ntire, hold, drive)
         if abs(step) < 1e-11 * max(1.0, abs(wn)):
             break
-    return wn, Tb, Fx, Fy, My, kappa, slope
+    return wn, Tb, Fx, ntire * TIRE_AT_Y(p, q, kappa), My, kappa, slope
 
 
 def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, hold, v_low, dt):
@@ -207,8 +210,8 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
         if slope != 0.0:
             dFx = -slope * d / (r * r)
         else:
-            dFx = (_wheel_forces_at(p, q, kappa + hk, nt)[0] - Fx) / hk
-        dFy = (_wheel_forces(p, Fz, kappa, alpha + hk, vx, nt)[1] - Fy) / hk
+            dFx = (nt * TIRE_AT_X(p, q, kappa + hk)[0] - Fx) / hk
+        dFy = (nt * TIRE_AT_Y(p, TIRE_PREPARE(p, Fz / nt, alpha + hk, vx), kappa) - Fy) / hk
         Dn = max(dFx, dFy, 0.0) / d
         state[DAMPING_CHANGED, i] = 0.0
         if abs(Dn - damping[i]) > DAMPING_HYSTERESIS * damping[i]:
@@ -243,13 +246,16 @@ def wheel_step_kernel(p, pred, axle_rot, const, state, out, axle_loads, steer, h
 
 def wheel_step_kernel_for(tire: TireModel):
     """The jitted :func:`wheel_step_kernel` of ``tire``'s model (compiled once per model), with its split
-    force kernel if it has one (``prepare_kernel``, ``prepared_force_kernel``), else the plain one."""
+    force kernels where it has them (``prepare_kernel``, ``prepared_force_kernel``; then
+    ``prepared_longitudinal_kernel``, ``prepared_lateral_kernel``), else the plain one."""
     kind = type(tire)
     prepare, at = kind.prepare_kernel, kind.prepared_force_kernel
+    at_x, at_y = kind.prepared_longitudinal_kernel, kind.prepared_lateral_kernel
     if prepare is None or at is None:
-        prepare, at = _prepare_any, _forces_at_any
-    return specialise(wheel_step_kernel, kind.force_kernel, (_wheel_forces, _wheel_forces_at, _tire_torque, _spin_step),
-                      (("TIRE_PREPARE", prepare), ("TIRE_AT", at)))
+        prepare, at, at_x, at_y = _prepare_any, _forces_at_any, None, None
+    return specialise(wheel_step_kernel, kind.force_kernel, (_tire_torque, _spin_step),
+                      (("TIRE_PREPARE", prepare), ("TIRE_AT", at),
+                       ("TIRE_AT_X", at_x or _longitudinal_at_any), ("TIRE_AT_Y", at_y or _lateral_at_any)))
 
 
 class WheelSet:

@@ -18,7 +18,10 @@ Optionally, a model may split ``force_kernel`` in two for the wheel step's spin 
 evaluates one tire at several longitudinal slips with the same load, slip angle and speed:
 ``prepare_kernel(p, Fz, alpha, vx) -> q`` (a tuple of floats: what depends on those alone) and
 ``prepared_force_kernel(p, q, kappa) -> (Fx, Fy, My)``, the same numbers as ``force_kernel`` to the
-last bit. Without them the wheel step calls ``force_kernel`` for every evaluation.
+last bit. Without them the wheel step calls ``force_kernel`` for every evaluation. A split model
+may also give the two halves of ``prepared_force_kernel`` alone, ``prepared_longitudinal_kernel(p,
+q, kappa) -> (Fx, My)`` and ``prepared_lateral_kernel(p, q, kappa) -> Fy`` (the same numbers
+again): the spin solve needs only Fx and My until it has converged, and the side force once.
 
 The wheel step (:mod:`tanksim.vehicle.wheels`) and :meth:`TireModel.forces` are
 compiled per model around ``force_kernel`` (:mod:`.specialise`). The base class
@@ -70,6 +73,8 @@ class TireModel(ABC):
     force_kernel: ClassVar  # staticmethod(njit function of one tire), see the module docstring
     prepare_kernel: ClassVar = None          # optional split of force_kernel (module docstring)
     prepared_force_kernel: ClassVar = None
+    prepared_longitudinal_kernel: ClassVar = None   # optional halves of prepared_force_kernel
+    prepared_lateral_kernel: ClassVar = None
 
     def __init__(self, packed_coefficients, mu_scale: float = 1.0):
         self.mu_scale = require_positive("mu_scale", mu_scale, InputError)

@@ -359,7 +359,7 @@ def pack_coefficients(c: MagicFormulaCoefficients, mu_scale: float = 1.0,
 # ---------------------------------------------------------------------------
 # Kernels. Each evaluates the equations of the module docstring.
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _mf_sin(B, C, D, E, s):
     """D sin(C atan(B s - E (B s - atan(B s)))) and its derivative in s."""
     bs = B * s
@@ -369,14 +369,14 @@ def _mf_sin(B, C, D, E, s):
     return D * math.sin(theta), D * math.cos(theta) * C / (1.0 + phi * phi) * dphi
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _mf_cos(B, C, E, s):
     """cos(C atan(B s - E (B s - atan(B s)))): MF combined-slip weighting shape."""
     bs = B * s
     return math.cos(C * math.atan(bs - E * (bs - math.atan(bs))))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _sign(x):
     if x > 0.0:
         return 1.0
@@ -397,18 +397,26 @@ def _pure_slip(Fz, slip, SH, C, mu, E_poly, E_sign, E_scale, K, SV):
     return F + SV, dF
 
 
-@njit(cache=True)
-def _pure_longitudinal(p, Fz, dfz, kappa):
-    """Fx0 [N], dFx0/dkappa [N] and mux at load Fz [N], load increment dfz, slip kappa."""
+@njit(cache=True, inline="always")
+def _longitudinal_shape(p, Fz, dfz):
+    """The pure longitudinal curve's constants at load Fz [N], load increment dfz (they depend on the
+    load alone): shift SHx, Cx, mux, the curvature's polynomial, sign factor and scale, Kx [N], SVx [N]."""
     mux = (p[I_PDX1] + p[I_PDX2] * dfz) * p[I_LMUX]
     Kx = Fz * (p[I_PKX1] + p[I_PKX2] * dfz) * math.exp(p[I_PKX3] * dfz) * p[I_LKX]
-    F, dF = _pure_slip(Fz, kappa, (p[I_PHX1] + p[I_PHX2] * dfz) * p[I_LHX], p[I_PCX1] * p[I_LCX], mux,
-                       p[I_PEX1] + p[I_PEX2] * dfz + p[I_PEX3] * dfz * dfz, p[I_PEX4], p[I_LEX], Kx,
-                       Fz * (p[I_PVX1] + p[I_PVX2] * dfz) * p[I_LVX] * p[I_LMUX])
+    return ((p[I_PHX1] + p[I_PHX2] * dfz) * p[I_LHX], p[I_PCX1] * p[I_LCX], mux,
+            p[I_PEX1] + p[I_PEX2] * dfz + p[I_PEX3] * dfz * dfz, p[I_PEX4], p[I_LEX], Kx,
+            Fz * (p[I_PVX1] + p[I_PVX2] * dfz) * p[I_LVX] * p[I_LMUX])
+
+
+@njit(cache=True, inline="always")
+def _pure_longitudinal(p, Fz, dfz, kappa):
+    """Fx0 [N], dFx0/dkappa [N] and mux at load Fz [N], load increment dfz, slip kappa."""
+    SH, C, mux, E_poly, E_sign, E_scale, Kx, SV = _longitudinal_shape(p, Fz, dfz)
+    F, dF = _pure_slip(Fz, kappa, SH, C, mux, E_poly, E_sign, E_scale, Kx, SV)
     return F, dF, mux
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _pure_lateral(p, Fz, dfz, a):
     """Fy0 [N], dFy0/da [N/rad] and muy at ISO slip angle a = alpha_ISO [rad]."""
     muy = (p[I_PDY1] + p[I_PDY2] * dfz) * p[I_LMUY]
@@ -420,7 +428,7 @@ def _pure_lateral(p, Fz, dfz, a):
     return F, dF, muy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _load_state(p, Fz):
     """Load used in the formula (clamped to FZMAX), its dfz, and the extrapolation factor."""
     Fzc = min(Fz, p[I_FZMAX])
@@ -430,10 +438,12 @@ def _load_state(p, Fz):
 @njit(cache=True)
 def pac2002_prepare(p, Fz, alpha, vx):
     """What :func:`pac2002_force_kernel` computes from the load, slip angle and speed alone (the pure
-    lateral force, the side-slip weighting's constants, the rolling-resistance terms), for
-    :func:`pac2002_forces_at` at any number of longitudinal slips (the wheel's spin solve)."""
+    lateral force, the side-slip weighting's constants, the rolling-resistance terms, the pure
+    longitudinal curve's constants), for :func:`pac2002_forces_at` at any number of longitudinal
+    slips (the wheel's spin solve)."""
     if Fz <= 0.0:
-        return (Fz, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        return (Fz, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     Fzc, dfz, scale = _load_state(p, Fz)
     a = -min(max(alpha, p[I_ALPMIN]), p[I_ALPMAX])  # ISO slip angle of the data
     Fy0, _, muy = _pure_lateral(p, Fzc, dfz, a)
@@ -446,36 +456,68 @@ def pac2002_prepare(p, Fz, alpha, vx):
     u = vx / p[I_LONGVL]
     s = vx / vfloor(vx, p[I_VXLOW])
     My_load = -s * Fz * p[I_R0]
+    SHx, Cx, mux, Ex_poly, Ex_sign, Ex_scale, Kx, SVx = _longitudinal_shape(p, Fzc, dfz)
     return (Fz, Fzc, dfz, scale, a, Fy0, Exa, Byk, Eyk, SHyk, Gyk_den, DVyk, My_load,
-            p[I_QSY3] * abs(u), p[I_QSY4] * u ** 4)
+            p[I_QSY3] * abs(u), p[I_QSY4] * u ** 4, SHx, Cx, mux, Ex_poly, Ex_sign, Ex_scale, Kx, SVx)
 
 
-@njit(cache=True)
-def pac2002_forces_at(p, q, kappa):
-    """Fx [N], Fy [N], My [N m] at slip ``kappa`` for ``q = pac2002_prepare(p, Fz, alpha, vx)``: the
-    very operations of :func:`pac2002_force_kernel`, so the same numbers to the last bit."""
-    Fz, Fzc, dfz, scale, a, Fy0, Exa, Byk, Eyk, SHyk, Gyk_den, DVyk, My_load, My_u, My_u4 = q
-    if Fz <= 0.0:
-        return 0.0, 0.0, 0.0
-    k = min(max(kappa, p[I_KPUMIN]), p[I_KPUMAX])
-    Fx0, _, _ = _pure_longitudinal(p, Fzc, dfz, k)
+@njit(cache=True, inline="always")
+def _longitudinal_at(p, q, k):
+    """Fx [N] at the clamped slip k for the prepared state q (Fz > 0)."""
+    Fzc, scale, a, Exa = q[1], q[3], q[4], q[6]
+    Fx0, _ = _pure_slip(Fzc, k, q[15], q[16], q[17], q[18], q[19], q[20], q[21], q[22])
 
     # Combined slip: Fx reduced by side slip.
     Bxa = p[I_RBX1] * math.cos(math.atan(p[I_RBX2] * k)) * p[I_LXAL]
     Cxa = p[I_RCX1]
     SHxa = p[I_RHX1]
     Gxa = _mf_cos(Bxa, Cxa, Exa, a + SHxa) / _mf_cos(Bxa, Cxa, Exa, SHxa)
+    return Gxa * Fx0 * scale
 
+
+@njit(cache=True, inline="always")
+def _lateral_at(p, q, k):
+    """Fy [N] at the clamped slip k for the prepared state q (Fz > 0)."""
+    scale, Fy0, Byk, Eyk, SHyk, Gyk_den, DVyk = q[3], q[5], q[7], q[8], q[9], q[10], q[11]
     # Combined slip: Fy reduced by longitudinal slip, plus kappa-induced side force.
     Gyk = _mf_cos(Byk, p[I_RCY1], Eyk, k + SHyk) / Gyk_den
     SVyk = DVyk * math.sin(p[I_RVY5] * math.atan(p[I_RVY6] * k)) * p[I_LVYKA]
+    return (Gyk * Fy0 + SVyk) * scale
 
-    Fx = Gxa * Fx0 * scale
-    Fy = (Gyk * Fy0 + SVyk) * scale
 
-    # Rolling resistance moment, viscous below VXLOW so it vanishes at rest.
-    My = My_load * (p[I_QSY1] + p[I_QSY2] * Fx / p[I_FNOMIN] + My_u + My_u4) * p[I_LMY]
-    return Fx, Fy, My
+@njit(cache=True, inline="always")
+def _rolling_moment(p, q, Fx):
+    """My [N m] with the longitudinal force Fx [N]: viscous below VXLOW, so it vanishes at rest."""
+    return q[12] * (p[I_QSY1] + p[I_QSY2] * Fx / p[I_FNOMIN] + q[13] + q[14]) * p[I_LMY]
+
+
+@njit(cache=True)
+def pac2002_forces_at(p, q, kappa):
+    """Fx [N], Fy [N], My [N m] at slip ``kappa`` for ``q = pac2002_prepare(p, Fz, alpha, vx)``: the
+    very operations of :func:`pac2002_force_kernel`, so the same numbers to the last bit."""
+    if q[0] <= 0.0:
+        return 0.0, 0.0, 0.0
+    k = min(max(kappa, p[I_KPUMIN]), p[I_KPUMAX])
+    Fx = _longitudinal_at(p, q, k)
+    return Fx, _lateral_at(p, q, k), _rolling_moment(p, q, Fx)
+
+
+@njit(cache=True)
+def pac2002_longitudinal_at(p, q, kappa):
+    """Fx [N], My [N m] of :func:`pac2002_forces_at`, without the side force (the spin solve needs
+    only these until it has converged)."""
+    if q[0] <= 0.0:
+        return 0.0, 0.0
+    Fx = _longitudinal_at(p, q, min(max(kappa, p[I_KPUMIN]), p[I_KPUMAX]))
+    return Fx, _rolling_moment(p, q, Fx)
+
+
+@njit(cache=True)
+def pac2002_lateral_at(p, q, kappa):
+    """Fy [N] of :func:`pac2002_forces_at` alone."""
+    if q[0] <= 0.0:
+        return 0.0
+    return _lateral_at(p, q, min(max(kappa, p[I_KPUMIN]), p[I_KPUMAX]))
 
 
 @njit(cache=True)
@@ -514,6 +556,8 @@ class MagicFormulaTire(TireModel):
     force_kernel = staticmethod(pac2002_force_kernel)
     prepare_kernel = staticmethod(pac2002_prepare)
     prepared_force_kernel = staticmethod(pac2002_forces_at)
+    prepared_longitudinal_kernel = staticmethod(pac2002_longitudinal_at)
+    prepared_lateral_kernel = staticmethod(pac2002_lateral_at)
 
     def __init__(self, coefficients: MagicFormulaCoefficients | None = None,
                  mu_scale: float = 1.0, symmetric: bool = True):

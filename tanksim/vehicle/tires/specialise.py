@@ -78,7 +78,7 @@ def specialise(template: types.FunctionType, force_kernel, helpers: tuple = (), 
         if helper.__globals__ is not template.__globals__:
             raise ValueError(f"helper {helper.__qualname__} must live in the module of {template.__qualname__}")
     for helper in helpers:
-        namespace[helper.__name__] = njit(_copy(helper, namespace, digest))
+        namespace[helper.__name__] = njit(inline="always")(_copy(helper, namespace, digest))
     for name, fn in bindings:
         namespace[name] = fn if hasattr(fn, "py_func") else njit(_copy(fn, namespace, digest))
     return njit(cache=digest is not None)(_copy(template, namespace, digest))
