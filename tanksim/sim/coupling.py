@@ -65,6 +65,7 @@ class FluidCoupling:
         self.loads: FluidLoads | None = None
         """The backend's latest loads (tank frame, weight included)."""
         self._applied = np.full((2, 3), np.nan)   # the net loads last set (NaN: none yet)
+        self._zero_applied = False   # frozen cargo with its zero net load set (see advance_frozen)
         # the builtin rigid backend, unmodified: its loads are the frozen cargo's (same kernel, same motion)
         kind = type(backend)
         self._loads_are_frozen = (kind.advance is RigidBackend.advance and kind.initialize is RigidBackend.initialize
@@ -86,6 +87,9 @@ class FluidCoupling:
         the coupled step computes them with the motion)."""
         if self._loads_are_frozen:   # what RigidBackend.advance would return, bit for bit
             loads = FluidLoads.trusted(frozen_force_N, frozen_moment_Nm)
+            if self._zero_applied:   # the net load frozen - frozen is zero and already set
+                self.loads = loads
+                return loads
         else:
             loads = self.backend.advance(motion, dt_s)
         # each Exudyn call costs about a microsecond: set only what changed (a rigid backend's net
@@ -96,6 +100,9 @@ class FluidCoupling:
             self._mbs.SetLoadParameter(self._force_load, "loadVector", applied[0])
         if changed & 2:
             self._mbs.SetLoadParameter(self._torque_load, "loadVector", applied[1])
+        # frozen cargo: once its (exactly zero) net load is set, nothing more to compute or set; a
+        # non-finite state would give NaN, but the step's speed check stops the run on it first
+        self._zero_applied = self._loads_are_frozen and not applied.any()
         self.loads = loads
         return loads
 
