@@ -25,7 +25,7 @@ from tanksim.sim.manoeuvre import Manoeuvre
 from tanksim.sim.simulation import Simulation, SimulationConfig
 from tanksim.vehicle.tires import MagicFormulaTire
 from tanksim.vehicle.tires.slip import vfloor
-from tanksim.vehicle.wheels import ALPHA, BRAKE, BRAKE_CMD, FX, FZ, OMEGA, VX, wheel_step_kernel_for
+from tanksim.vehicle.wheels import ALPHA, BRAKE, BRAKE_CMD, FX, FY, FZ, KAPPA, MY, OMEGA, VX, wheel_step_kernel_for
 
 DT = 1e-3
 REL_TOL = 1e-9
@@ -126,15 +126,27 @@ class PlainMagicFormula(MagicFormulaTire):
 
     prepare_kernel = None
     prepared_force_kernel = None
+    prepared_longitudinal_kernel = None
+    prepared_lateral_kernel = None
 
 
+class WholePreparedMagicFormula(MagicFormulaTire):
+    """The pac2002 tire with its prepared force kernel but not its halves (Fx and My alone, Fy alone):
+    the spin solve takes them from the whole prepared kernel."""
+
+    prepared_longitudinal_kernel = None
+    prepared_lateral_kernel = None
+
+
+@pytest.mark.parametrize("other", [PlainMagicFormula, WholePreparedMagicFormula], ids=["plain", "whole-prepared"])
 @pytest.mark.parametrize("brake_Nm", [None, 0.0], ids=["braked", "unbraked"])
-def test_split_force_kernel_gives_the_plain_kernels_numbers(braking, brake_Nm):
-    """The wheel step with the model's split kernel (load, slip angle and speed prepared once per
-    wheel) gives exactly what it gives with the plain force kernel at every evaluation."""
+def test_split_force_kernel_gives_the_plain_kernels_numbers(braking, brake_Nm, other):
+    """The wheel step with the model's split kernels (load, slip angle and speed prepared once per
+    wheel; Fx and My alone while the spin solve iterates, Fy once) gives exactly what it gives with
+    the plain force kernel at every evaluation, and with the whole prepared kernel."""
     sim = braking
     wh = sim.wheels
-    plain = wheel_step_kernel_for(PlainMagicFormula())
+    plain = wheel_step_kernel_for(other())
     assert plain is not wheel_step_kernel_for(sim.tire)
     sim._read_step(DT)
     start = wh.state.copy()
@@ -149,4 +161,27 @@ def test_split_force_kernel_gives_the_plain_kernels_numbers(braking, brake_Nm):
     for a, b in zip(*results):
         assert np.array_equal(a, b)
     assert np.all(results[0][1][FX] != 0.0)
+    wh.state[:] = start
+
+
+@pytest.mark.parametrize("brake_Nm", [None, 0.0, 1e8], ids=["braked", "unbraked", "held"])
+def test_wheel_outputs_are_the_force_kernels_at_the_final_slip(braking, brake_Nm):
+    """Fx, Fy and My of the wheel step are the force kernel's at the slip the step ends with (its
+    output kappa), the load, slip angle and speed of the step, to the last bit: slipping under the
+    brake, rolling free, and held at rest by a brake that can hold it (the stick branch)."""
+    sim = braking
+    wh = sim.wheels
+    force = type(sim.tire).force_kernel
+    p = sim.tire.packed_coefficients
+    sim._read_step(DT)
+    start = wh.state.copy()
+    step_from(sim, start, brake_Nm)
+    out = wh.out
+    if brake_Nm == 1e8:
+        assert np.all(wh.omega == 0.0)   # every wheel held
+    for i in range(wh.n):
+        nt = wh.ntire[i]
+        Fx, Fy, My = force(p, out[FZ, i] / nt, out[KAPPA, i], out[ALPHA, i], out[VX, i])
+        assert (out[FX, i], out[FY, i], out[MY, i]) == (nt * Fx, nt * Fy, nt * My)
+    assert np.all(out[FX] != 0.0) and np.all(out[MY] != 0.0)
     wh.state[:] = start

@@ -462,3 +462,26 @@ def test_direct_construction_is_validated():
         MagicFormulaTire(c, mu_scale=float("inf"))
     with pytest.raises(dataclasses.FrozenInstanceError):
         c.PDX1 = 1.0  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("symmetric", [True, False])
+def test_prepared_halves_give_the_full_kernels_numbers(symmetric):
+    """The spin solve's longitudinal half (Fx, My) and the side force alone are the very numbers of
+    the full force kernel, to the last bit: loads lifted, inside and above the fitted range (FZMAX),
+    slips inside and beyond the validity range (clamped), both speed regimes of My."""
+    from tanksim.vehicle.tires.pac2002 import (pac2002_force_kernel, pac2002_forces_at, pac2002_lateral_at,
+                                               pac2002_longitudinal_at, pac2002_prepare)
+    tire = MagicFormulaTire(symmetric=symmetric)
+    p = tire.packed_coefficients
+    checked = 0
+    for Fz in (-10.0, 0.0, 900.0, 30000.0, 1.5 * tire.coefficients.FZMAX):
+        for alpha in (-0.9, -0.03, 0.0, 0.004, 0.2):
+            for vx in (0.05, 3.0, 22.0):
+                q = pac2002_prepare(p, Fz, alpha, vx)
+                for kappa in (-2.0, -1.0, -0.07, 0.0, 1e-4, 0.3, 1.7):
+                    full = pac2002_forces_at(p, q, kappa)
+                    assert full == pac2002_force_kernel(p, Fz, kappa, alpha, vx)
+                    assert pac2002_longitudinal_at(p, q, kappa) == (full[0], full[2])
+                    assert pac2002_lateral_at(p, q, kappa) == full[1]
+                    checked += Fz > 0.0 and full[0] != 0.0 and full[1] != 0.0 and full[2] != 0.0
+    assert checked > 100   # the loaded cases carry all three forces
