@@ -55,7 +55,7 @@ from tanksim.fluid.contract import (FluidBackend, FluidBackendError, FluidLoads,
 
 from .advection import VofAdvection
 from .grid import DEFAULT_GRID_2D, DEFAULT_GRID_YZ, Grid
-from .loads import closed_face_loads, cut_wall_loads, liquid_integrals, wall_loads
+from .loads import closed_face_loads, column_inertia_loads, cut_wall_loads, liquid_integrals, wall_loads
 from .planes import PLANE_MOTIONS, describe, options_for_motions, plane_of
 from .plic import level_fractions
 from .pressure import ExactProjection, SplitProjection, effective_pressure
@@ -474,10 +474,10 @@ class VofBackend(FluidBackend):
             raise FluidBackendError(f"vof: liquid volume error {err:.3e} (tolerance {self.volume_tolerance:.1e}) "
                                     f"at t = {t:.6f} s", time_s=t)
 
-    def _step_loads(self, motion):
+    def _step_loads(self, motion, body=None):
         """The effective pressure and the wall loads at the end of a step (see :meth:`_loads_array`)."""
         effective_pressure(self.proj.p, self.proj.phat, self.rho, self.f, self.proj.rho0, self.P)
-        return self._loads_array(motion)
+        return self._loads_array(motion, body)
 
     def _fail_dt(self, dt):
         umax_cells = [np.unravel_index(np.argmax(np.abs(a)), a.shape) for a in (self.u, self.v, self.w)]
@@ -509,9 +509,10 @@ class VofBackend(FluidBackend):
         """
         if not self._initialized:
             raise RuntimeError("vof: call initialize(motion) before advance()")
-        dt_s = require_positive("dt_s", dt_s)
-        G, al, om = self._body(motion)
-        gmax = self._accel_bound(G, al, om)
+        if not (type(dt_s) is float and 0.0 < dt_s < math.inf):   # (the check costs at the vehicle's rate)
+            dt_s = require_positive("dt_s", dt_s)
+        body = G, al, om = self._body(motion)
+        gmax = None   # the body-force bound of the step size, once the call takes a step
         t0 = self._t_call
         t_end = t0 + dt_s
         tol = 1e-9 * dt_s
@@ -523,6 +524,8 @@ class VofBackend(FluidBackend):
                 remaining = t_end - self.time_s
                 if remaining <= tol:
                     break
+                if gmax is None:
+                    gmax = self._accel_bound(G, al, om)
                 h = self._stable_dt(gmax)
                 if h < self.min_dt_s:
                     self._fail_dt(h)
@@ -538,7 +541,7 @@ class VofBackend(FluidBackend):
                 self._check()
                 if abs(self.time_s - t_end) <= tol:
                     self.time_s = t_end
-                self._history.append((ts, self.time_s, self._step_loads(motion), frozen_now))
+                self._history.append((ts, self.time_s, self._step_loads(motion, body), frozen_now))
         except FluidBackendError:
             self._restore_state()
             raise
@@ -565,9 +568,10 @@ class VofBackend(FluidBackend):
         ld = self._loads_array(motion)
         return FluidLoads(ld[:3], ld[3:])
 
-    def _loads_array(self, motion) -> np.ndarray:
-        """Wall-stress loads [F_L (N), M_L (N m)] of the current state under ``motion``."""
-        G, al, om = self._body(motion)
+    def _loads_array(self, motion, body=None) -> np.ndarray:
+        """Wall-stress loads [F_L (N), M_L (N m)] of the current state under ``motion`` (``body``: its
+        :meth:`_body`, if the caller has it)."""
+        G, al, om = self._body(motion) if body is None else body
         e = self.walls.elements
         if self.geo is not None:
             cut_wall_loads(e.cell, e.area_vec, e.moment, e.shear_normal, e.shear_area_m2, e.shear_dist_m, self.P,
@@ -584,16 +588,8 @@ class VofBackend(FluidBackend):
         c = self.grid.flat_axis
         if c >= 0:
             # the column rigid along the flat axis c also has its inertia J0 along c (x-z: int y^2 dm across
-            # the width, m b^2 / 12 for the box; y-z: m L^2 / 12 along the length) about the two other axes:
-            # M -= J alpha + omega x (J omega), J = J0 (I - e_c e_c^T), i.e.
-            # M -= J0 (alpha - alpha_c e_c) - J0 omega_c (omega x e_c)
-            J0 = self._column_inertia_kgm2
-            e = tuple(1.0 if a == c else 0.0 for a in range(3))
-            w0, w1, w2 = (float(x) for x in om)
-            wxe = (w1 * e[2] - w2 * e[1], w2 * e[0] - w0 * e[2], w0 * e[1] - w1 * e[0])  # omega x e_c, as np.cross
-            for a in range(3):
-                if a != c:
-                    self._load_buf[3 + a] -= J0 * (al[a] - om[c] * wxe[a])
+            # the width, m b^2 / 12 for the box; y-z: m L^2 / 12 along the length) about the two other axes
+            column_inertia_loads(self._load_buf, self._column_inertia_kgm2, al, om, c)
         return self._load_buf.copy()
 
     def free_surface(self):

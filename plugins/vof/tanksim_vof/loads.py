@@ -216,6 +216,22 @@ def cut_wall_loads(cell, area_vec, moment, sh_n, sh_a, sh_d, P, rho, mu, f, thet
 
 
 @njit(cache=True)
+def column_inertia_loads(out, J0, al, om, c):
+    """out[3:6] -= the moment of the column rigid along the flat axis c of a 2-D grid, about the two
+    other axes, from its inertia J0 [kg m^2] along c: J alpha + omega x (J omega) with
+    J = J0 (I - e_c e_c^T), i.e. M -= J0 (alpha - omega_c (omega x e_c)) (``al``, ``om``: the tank's
+    angular acceleration [rad/s^2] and velocity [rad/s]; omega x e_c as numpy's cross)."""
+    e0 = 1.0 if c == 0 else 0.0
+    e1 = 1.0 if c == 1 else 0.0
+    e2 = 1.0 if c == 2 else 0.0
+    w0, w1, w2 = om[0], om[1], om[2]
+    wxe = (w1 * e2 - w2 * e1, w2 * e0 - w0 * e2, w0 * e1 - w1 * e0)
+    for a in range(3):
+        if a != c:
+            out[3 + a] -= J0 * (al[a] - om[c] * wxe[a])
+
+
+@njit(cache=True)
 def liquid_integrals(f, u, v, w, xc, yc, zc, vcell, rho_liq, out):
     """out = [volume m^3, com x, y, z (volume-weighted sums m^4), momentum x, y, z kg m/s,
     kinetic energy J, max speed all cells m/s, max speed liquid cells m/s, f min, f max]."""

@@ -58,18 +58,24 @@ def test_fused_solver_equals_the_level_by_level_reference(cells, sweeps):
     """The fused numba solve (band Cholesky on the coarsest level, one call for every iteration) and the
     Python-driven reference (dense LAPACK Cholesky) are the same preconditioned CG: the same iteration
     count and the same solution to round-off in the preconditioner (which CG stopped at 1e-11 of |b| may
-    amplify): 1e-10 of its largest value, measured 2e-15 with one sweep, 2e-13 with two."""
+    amplify): 1e-10 of its largest value, measured 2e-15 with one sweep, 2e-13 with two.
+
+    The count may differ by one where the last residual lands within round-off of the threshold: LAPACK's
+    kernels depend on the CPU (OpenBLAS picks them at run time), and on an AVX-512 EPYC the 40x17 system
+    with two sweeps stops at 19 iterations with the reference, at 20 fused (1e-12: 22 both, solutions
+    equal to 9e-16). At 1e-12, off that edge here, every case takes the same count both ways."""
     g = Grid.for_tank(cells, TANK.length_m, TANK.width_m, TANK.height_m)
     rho = _layered_rho(g)
     b = np.random.default_rng(2).standard_normal(g.shape)
     b -= b.mean()
-    out = []
-    for fused in (False, True):
-        x = np.zeros(g.shape)
-        its = MultigridPCG(g.shape, g.spacing, sweeps=sweeps, fused=fused).solve(rho, b, x)
-        out.append((its, x - x.mean()))
-    assert out[0][0] == out[1][0]
-    assert np.abs(out[0][1] - out[1][1]).max() < 1e-10 * np.abs(out[0][1]).max()
+    for rtol in (1e-11, 1e-12):
+        out = []
+        for fused in (False, True):
+            x = np.zeros(g.shape)
+            its = MultigridPCG(g.shape, g.spacing, sweeps=sweeps, fused=fused, rtol=rtol).solve(rho, b, x)
+            out.append((its, x - x.mean()))
+        assert abs(out[0][0] - out[1][0]) <= (1 if rtol == 1e-11 else 0), rtol
+        assert np.abs(out[0][1] - out[1][1]).max() < 1e-10 * np.abs(out[0][1]).max()
 
 
 def test_fused_solver_is_bit_identical_run_to_run():
