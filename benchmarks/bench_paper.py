@@ -59,6 +59,17 @@ steps, not the decimals):
 (each study 76.0 and 74.1 s for the last row.) Every result is bit-identical throughout: the paper
 regression's vof case (tests/report/test_paper_regression.py) gives the very numbers of the code before
 these changes (stop 87.63266540428256 m, peak F_Lx 18532.817594029842 N, mean 12307.061640932021 N).
+
+A later session, this VM an AMD EPYC with AVX-512 that day, the code of the round above and the code after
+the wheel step's and the vof backend's leaner Python, alternately (``--repeat 1`` each, load 0.6 -> 2.1):
+
+    code            whole call   sum of runs  vof runs  longest  bound  runs / bound
+    before          51.0, 50.2 s   93.1, 91.8 s  85.3, 84.5 s  11.3 s  46.5 s  1.07
+    after           51.3, 50.2 s   93.5, 92.1 s  86.0, 84.9 s  11.5 s  46.8 s  1.07
+
+The same within the noise: a coupled 64x28 stop alone ran 2.6 % faster and the vehicle step 7-8 %, too
+little of the study to show. This machine ran the study 1.5x faster than the 75.1 s above; a new
+clone's first ``make demo`` compiles the kernels as well (see README).
 """
 
 from __future__ import annotations

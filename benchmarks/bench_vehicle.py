@@ -51,6 +51,25 @@ Where the time goes (3-axle braking, dt = 1 ms, this 2-core machine shared with 
 * a quiet machine afterwards (``--repeat 7``, load 0.2-0.4): 3-axle 1 ms 14.0x (best 14.3x), 31.3 us
   Python + 40.1 us Exudyn per step; 3 ms 36.8x (38.0x), 35.6 + 45.9 us; 5-axle 8.8x (8.9x), 37.3 +
   75.8 us. The aims (18x, 40x) are not reached: at 1 ms Exudyn's 40 us alone allow 25x.
+* the wheel step's tire evaluations (a later round): the spin solve's chord Newton needs Fx and My
+  only, so the model's prepared kernel is split in two halves (Fx with My; Fy alone), the side force
+  evaluated once at the solve's result and for its slope; pac2002's load-only longitudinal terms
+  (its exp among them) moved into the per-wheel preparation and its helpers inlined (numba
+  ``inline="always"``): the same operations on the same numbers, so every result stays bit for bit.
+  Braking mid-stop a wheel takes 6.9 longitudinal evaluations and one full one per step (counted);
+  ``bench_tire.py``'s whole wheel step 9.55 -> 6.72 us (three alternated rounds). And with rigid
+  cargo the zero net fluid load is set once and then neither recomputed nor compared (1.1 -> 0.4 us).
+  Tried and dropped: the state read and the wheel step in one compiled call for an open-loop driver
+  (16 arguments instead of 9 + 11, one dispatch less): no gain in three alternated rounds.
+  Three alternated rounds of ``--repeat 5``, the code before this round and after (load 0.3-0.7; this
+  VM was an AMD EPYC with AVX-512 that day, and ran the same code 1.3-1.4x faster than in the
+  rounds above): 3-axle 1 ms 19.8x -> 21.3x (1.08x; Python 20.3 -> 16.7 us, Exudyn 30.3 us per
+  step), 3 ms 52.9x -> 56.4x (1.07x; 22.7 -> 18.7 us), 5-axle 12.3x -> 13.2x (1.07x; 23.6 -> 19.3
+  us). Earlier the same day, in a slower stretch of the same VM, this benchmark gave 13.7-16.2x at
+  1 ms and 38.8-44.5x at 3 ms for the new code (Exudyn 39-45 us per step): the 1 ms aim of 18x is
+  met in a quiet stretch only. With the loads held fixed Exudyn takes 26 us per step (1.0 Newton
+  iterations) against 42 us in the run (2.12): the per-step load changes cost iterations, and a
+  no-op pre-step function costs nothing measurable.
 
     python benchmarks/bench_vehicle.py [--repeat 5] [--backend rigid] [--dt 0.001] [--phases]
 """

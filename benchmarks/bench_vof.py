@@ -174,6 +174,21 @@ The 3-D exact projection's peak force equals the 2-D model's (44.4 vs 44.6 kN) w
 carries its step-to-step noise (100 kN); its wall time was 1.18x the split's under a steady load, 3.6x in
 a run with loads swinging, and 1.37x in the table at the top (the split's 2.5 ms steps have no pressure
 iterations).
+
+A later session, on this VM as an AMD EPYC with AVX-512 (``--repeat 3``, load 1.4-1.9), the code unchanged
+for these cases: 128x56 x-z 5.32 s (4080 steps, 16.6 PCG it, F max 44596 N, F mean 10008.8 N), y-z box
+0.66 s, circular 0.89 s, 3-D exact 3.58 s and split 3.32 s (1.08x), every force as printed before: the
+machine, not the code, ran 1.6-1.8x faster than in the table at the top. In a coupled 64x28 stop at the
+paper's 3 ms calls a third of the backend's Python between its kernels went: the step size's body-force
+bound (numpy norms, ~3 us) only when a call takes a step (a call that falls inside a step taken ahead
+needs none), the call's body terms handed to the step loads instead of recomputed, the 2-D column's
+inertia moment in one compiled call instead of ~8 us of Python, dt's check a comparison first: the same
+numbers (fields and loads of five runs, x-z, y-z, box and circular, rotating motions, against the code
+before), 0.577 -> 0.562 s for 6 s simulated (four alternated rounds, 2.6 %), within the noise of the
+paper study (``bench_paper.py``: 51.0 / 50.2 s before, 51.3 / 50.2 s after, alternated). Left as they
+are: the wall-load kernel's loop over every cell (the air's weight and the flat axis's column, ~21 us on
+64x28: a chain of additions in cell order, which fixes its numbers), the field scan (~12 us) and the
+rollback snapshot (~5 us) per step.
 """
 
 from __future__ import annotations
