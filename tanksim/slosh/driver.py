@@ -63,7 +63,8 @@ class SloshResult:
 
     t [s] (n,); force [N] (n, 3) and moment [N m] (n, 3): the liquid's load on the tank,
     tank frame, weight included, moment about the tank centre; diagnostics: the
-    backend's scalar diagnostics per step, by name (SI units in the names);
+    backend's scalar diagnostics per step, by name (SI units in the names; NaN before the step a
+    backend first reports one on, e.g. the pendulum's ``range_exceeded_s``);
     error / error_time_s: why and when the run stopped early (None if it completed).
     """
 

@@ -117,4 +117,10 @@ def test_slosh_sigterm_writes_the_partial_series(tmp_path):
     assert t[0] == 0.0 and 1.0 <= t[-1] < 600.0 and np.all(np.diff(t) > 0)
     # the message names the last written step's time
     assert f"t = {t[-1]:.6g} s" in stderr
-    assert np.all(np.isfinite(data))
+    # every written step is whole: time and loads finite throughout, each diagnostic from the step the
+    # backend first reports it on (the pendulum's range_exceeded_s appears once the slosh has left the
+    # model's range, after about 1.5 s of this braking: NaN before, by design)
+    assert np.all(np.isfinite(data[:, :7]))
+    for col in range(7, data.shape[1]):
+        seen = np.isfinite(data[:, col])
+        assert seen.any() and np.all(seen[np.argmax(seen):]), header[col]
