@@ -169,6 +169,9 @@ class PendulumBackend(FluidBackend):
         self._cdamp = np.array(cdamp, dtype=float)
         self._frozen = np.concatenate([[m], cargo.com_m, cargo.inertia_kgm2.ravel()]).astype(float)
         self._state = np.zeros((len(dirs), 2))
+        # the range checks' per-step operands: m_n L_n (the same products each step) and a view of theta
+        self._range_checks = [(self._masses[first:end] * self._lengths[first:end], self._state[first:end, 0], axis,
+                               mass, half, reach) for first, end, axis, mass, half, reach in self._ranges if mass > 0.0]
         self._out = np.zeros(6)
         self._diag = np.zeros(2)
         self._initialized = False
@@ -256,11 +259,8 @@ class PendulumBackend(FluidBackend):
         usually stays right: it is set by the momentum the liquid takes, not by where it is). Past half the
         extent the mass centre is outside the compartment: :class:`FluidBackendError`, whose loads would
         mean nothing."""
-        for first, end, axis, mass, half, reach in self._ranges:
-            if mass <= 0.0:
-                continue
-            shift = float(np.dot(self._masses[first:end] * self._lengths[first:end],
-                                 np.sin(self._state[first:end, 0]))) / mass
+        for ml, theta, axis, mass, half, reach in self._range_checks:
+            shift = float(np.dot(ml, np.sin(theta))) / mass
             if abs(shift) > reach and self.range_exceeded_s is None:
                 self.range_exceeded_s = time_s
             if abs(shift) > half:
