@@ -64,11 +64,12 @@ def specialise(template: types.FunctionType, force_kernel, helpers: tuple = (), 
     ``force_kernel`` (a numba ``njit`` function of one tire); one copy per call signature per process.
 
     helpers: plain functions of the template's module that call ``TIRE_FORCES`` (or each other) and
-    that the template calls by name; each gets a jitted copy in the same namespace. (Passing the
-    force kernel down as an argument instead would make it a run-time address, which numba cannot
-    cache.) bindings: (global name, function) pairs bound the same way: a jitted function as it is
-    (another kernel of the model, from the force kernel's module: its source is in the copy's hash),
-    a plain function of the template's module as a jitted copy, like a helper. The bound functions'
+    that the template calls by name; each gets a jitted copy in the same namespace, inlined into its
+    callers (numba ``inline="always"``: no call per tire evaluation). (Passing the force kernel down
+    as an argument instead would make it a run-time address, which numba cannot cache.) bindings:
+    (global name, function) pairs bound the same way: a jitted function as it is (another kernel of
+    the model, from the force kernel's module: its source is in the copy's hash), a plain function
+    of the template's module as a jitted copy, like a helper. The bound functions'
     names are in the hash too, so two bindings of one template never share a cached copy.
     """
     digest = _source_digest(force_kernel.py_func, bindings)
