@@ -7,14 +7,46 @@ batches, with the derived quantities (wheel poses, quaternions, angles)
 computed for the whole batch at once: every second of wall time, and when the
 run ends (normally, by an error, or by Ctrl-C), so an
 interrupted run leaves every frame it logged in the file.
+
+Every column goes to rerun through :func:`send_columns`, as a copy in arrow's own memory. rerun wraps
+numpy arrays without copying, and its file writer thread releases such an array later, which needs
+the GIL for every buffer. That contention slowed the main thread more the longer the recording grew.
+``benchmarks/bench_recording.py``, alternated with the zero-copy arrays: a 40 s run 1.19-1.22x the
+plain run before, 1.07-1.12x with the copies (CPU 1.29-1.34x -> 1.08-1.13x); the standard 12 s run
+1.12-1.13x before, 1.08-1.18x after (median of five 1.10x).
 """
 
 from __future__ import annotations
 
 import numpy as np
+import pyarrow as pa
 import rerun as rr
 
 TIMELINE = "sim_time"
+
+
+def arrow_owned(array: pa.Array) -> pa.Array:
+    """``array`` copied into arrow's memory pool (releasing it needs no GIL), the same values."""
+    return pa.concat_arrays([array, array.slice(0, 0)])
+
+
+class _Owned:
+    """A time or component column whose arrow array is handed over as an :func:`arrow_owned` copy
+    (the rest of the column's interface is the wrapped column's)."""
+
+    def __init__(self, column):
+        self._column = column
+
+    def __getattr__(self, name):
+        return getattr(self._column, name)
+
+    def as_arrow_array(self) -> pa.Array:
+        return arrow_owned(self._column.as_arrow_array())
+
+
+def send_columns(rec: rr.RecordingStream, path: str, index, columns) -> None:
+    """``rec.send_columns`` with every index and component column sent as arrow-owned copies."""
+    rec.send_columns(path, indexes=[_Owned(t) for t in index], columns=[_Owned(c) for c in columns])
 
 
 class EntityColumns:
@@ -51,7 +83,7 @@ class EntityColumns:
             columns = columns.partition(lengths=lengths)
         else:
             columns = self.archetype.columns(**{k: np.asarray(v) for k, v in self.fields.items()})
-        rec.send_columns(path, indexes=index, columns=columns)
+        send_columns(rec, path, index, columns)
         self.times = []
         self.fields = {}
 
@@ -93,8 +125,7 @@ def send_poses(rec: rr.RecordingStream, index, paths, positions, rotations) -> N
     f, k = positions.shape[:2]
     quat = quaternions_xyzw(rotations.reshape(-1, 3, 3)).reshape(f, k, 4)
     for i, path in enumerate(paths):
-        rec.send_columns(path, indexes=index,
-                         columns=rr.Transform3D.columns(translation=positions[:, i], quaternion=quat[:, i]))
+        send_columns(rec, path, index, rr.Transform3D.columns(translation=positions[:, i], quaternion=quat[:, i]))
 
 
 def send_scalars(rec: rr.RecordingStream, index, path: str, values) -> None:
@@ -108,7 +139,7 @@ def send_scalars(rec: rr.RecordingStream, index, path: str, values) -> None:
         if w == 0:
             return
         columns = rr.Scalars.columns(scalars=values.ravel()).partition(lengths=[w] * f)
-    rec.send_columns(path, indexes=index, columns=columns)
+    send_columns(rec, path, index, columns)
 
 
 class FrameStore:

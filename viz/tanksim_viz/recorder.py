@@ -37,7 +37,7 @@ from tanksim.vehicle.wheels import BRAKE, FX, FY, FZ
 from . import geometry as G
 from . import paths as P
 from .blueprint import slosh_blueprint, vehicle_blueprint
-from .columns import ColumnBuffer, FrameStore, send_poses, send_scalars, time_index
+from .columns import ColumnBuffer, FrameStore, send_columns, send_poses, send_scalars, time_index
 
 DEFAULT_LOG_RATE_HZ = 50.0
 _EYE3 = np.eye(3)
@@ -342,8 +342,7 @@ class RerunRecorder:
             send_poses(rec, index, [P.TANK], tank_p[:, None], tank_r[:, None])
         send_scalars(rec, index, P.FLUID_FORCE, force)
         send_scalars(rec, index, P.FLUID_MOMENT, h["moment"])
-        rec.send_columns(P.FLUID_LOAD_ARROW, indexes=index,
-                         columns=rr.Arrows3D.columns(vectors=force * self.force_scale_m_per_N))
+        send_columns(rec, P.FLUID_LOAD_ARROW, index, rr.Arrows3D.columns(vectors=force * self.force_scale_m_per_N))
         if self._diag_names:
             send_scalars(rec, index, P.DIAGNOSTICS, h["diag"])
         self._held.clear()
